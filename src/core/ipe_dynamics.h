@@ -1,0 +1,68 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later
+ *
+ * ipe_dynamics.h - equations of motion in the formulations of MODEL §5.
+ *
+ * The state is always (x_G, v_G, q, w) (ipe_state.h); the model decides how the
+ * accelerations are obtained:
+ *   IPE_MODEL_COUPLED      Newton-Euler at G with the full 6x6 mass matrix (Eq. 29-31):
+ *                          [m I, -m[rC]x; m[rC]x, J_G] [a_G; dw/dt] =
+ *                          [F - m w x (w x rC); T_G - w x (J_G w)]
+ *   IPE_MODEL_BARYCENTRE   Newton-Euler at C (Eq. 26-28): m a_C = F, J_C dw/dt + w x J_C w = T_C,
+ *                          then a_G = a_C - dw/dt x rC - w x (w x rC). Same motion as COUPLED.
+ *   IPE_MODEL_DECOUPLED    m a_G = F, J_G dw/dt + w x J_G w = T_G (Cui et al.): drops the
+ *                          coupling blocks but keeps the gravity torque.
+ *   IPE_MODEL_INERTIA_FREE m a = 0, J dw/dt = 0: v_G and w follow from (x_G, q) (MODEL §5);
+ *                          the ODE is in (x_G, q) only and is not stiff.
+ */
+#ifndef IPE_DYNAMICS_H
+#define IPE_DYNAMICS_H
+
+#include "ipe_body.h"
+#include "ipe_fluid.h"
+#include "ipe_state.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef enum
+{
+    IPE_MODEL_COUPLED = 0,
+    IPE_MODEL_BARYCENTRE = 1,
+    IPE_MODEL_DECOUPLED = 2,
+    IPE_MODEL_INERTIA_FREE = 3
+} ipe_model;
+
+#define IPE_N_MODELS 4
+
+/* "coupled", "barycentre", "decoupled", "inertiaFree"; NULL for an invalid value. */
+const char *ipe_model_name(ipe_model model);
+
+/* Model from its name; IPE_EINVAL if unknown (message lists the valid names). */
+int ipe_model_from_name(const char *name, ipe_model *model, char *msg, size_t msglen);
+
+/* Time derivatives of the state for the inertial models (not IPE_MODEL_INERTIA_FREE):
+ * dxdt = v_G, dvdt = a_G, dwdt = d(omega)/dt (lab); dq/dt follows from w (ipe_quat_rate).
+ * Returns IPE_SUCCESS, IPE_EMODEL for IPE_MODEL_INERTIA_FREE, IPE_ENONFINITE. */
+int ipe_dynamics_rhs(const ipe_body *b, ipe_model model, const ipe_fluid *f, const ipe_state *s,
+                     double dvdt[3], double dwdt[3]);
+
+/* Inertia-free velocities: v_G = u + (pi mu a3 K)^-1 (m - rho_f V) g, and w from
+ * T_jeffery(w) + rC x m g = 0 (linear per body axis), at position x and orientation q.
+ * Needs mu > 0 (IPE_EINVAL otherwise). */
+int ipe_dynamics_inertia_free(const ipe_body *b, const ipe_fluid *f, const double x[3],
+                              const double q[4], double v[3], double w[3]);
+
+/* The particle's mass matrix for the model, body axes (M_b or Md_b of ipe_body). */
+const double *ipe_dynamics_mass_matrix_b(const ipe_body *b, ipe_model model);
+
+/* Kinetic energy 1/2 m v_C^2 + 1/2 w.J_C w [J] and angular momentum about C, lab
+ * [kg m^2 s^-1] (either output may be NULL): conserved by a torque-free top. */
+void ipe_dynamics_invariants(const ipe_body *b, const ipe_state *s, double *energy,
+                             double L_C[3]);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* IPE_DYNAMICS_H */

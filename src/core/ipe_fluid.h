@@ -1,0 +1,41 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later
+ *
+ * ipe_fluid.h - the fluid seen by one particle over one sub-step.
+ *
+ * The fluid is sampled at a point x0 (normally the particle's G at the start of the
+ * sub-step) and extended linearly, u(x) = u + L (x - x0): exact for linear flows (simple
+ * shear, uniform flow plus a constant gradient), second-order consistent for any smooth
+ * field, and it spares the integrator from locating stage points in a mesh. Vacuum is
+ * rho = mu = 0.
+ */
+#ifndef IPE_FLUID_H
+#define IPE_FLUID_H
+
+#include <stddef.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct
+{
+    double x0[3]; /* sampling point [m] */
+    double u[3];  /* fluid velocity at x0 [m s^-1] */
+    double L[9];  /* velocity gradient L_ij = du_i/dx_j at x0, row-major [s^-1] */
+    double rho;   /* fluid density [kg m^-3] (>= 0) */
+    double mu;    /* dynamic viscosity [Pa s] (>= 0; 0 together with rho = 0 is vacuum) */
+    double g[3];  /* gravitational acceleration [m s^-2] */
+} ipe_fluid;
+
+/* u(x) = u + L (x - x0) [m s^-1]. */
+void ipe_fluid_velocity(const ipe_fluid *f, const double x[3], double u[3]);
+
+/* IPE_SUCCESS, IPE_ENONFINITE (a NaN or Inf anywhere) or IPE_EINVAL (negative rho or mu,
+ * or mu = 0 with rho > 0), with a message in msg (may be NULL). */
+int ipe_fluid_check(const ipe_fluid *f, char *msg, size_t msglen);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* IPE_FLUID_H */

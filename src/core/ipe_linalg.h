@@ -1,0 +1,58 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later
+ *
+ * ipe_linalg.h - small dense linear algebra on 3-vectors, 3x3 and 6x6 row-major matrices.
+ * Inline helpers shared by the core; no allocation, no error handling beyond the SPD solvers.
+ */
+#ifndef IPE_LINALG_H
+#define IPE_LINALG_H
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+static inline double ipe_dot3(const double a[3], const double b[3])
+{
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+/* c = a x b (c may not alias a or b) */
+static inline void ipe_cross3(const double a[3], const double b[3], double c[3])
+{
+    c[0] = a[1] * b[2] - a[2] * b[1];
+    c[1] = a[2] * b[0] - a[0] * b[2];
+    c[2] = a[0] * b[1] - a[1] * b[0];
+}
+
+/* y = A x (y may not alias x) */
+static inline void ipe_mv3(const double A[9], const double x[3], double y[3])
+{
+    y[0] = A[0] * x[0] + A[1] * x[1] + A[2] * x[2];
+    y[1] = A[3] * x[0] + A[4] * x[1] + A[5] * x[2];
+    y[2] = A[6] * x[0] + A[7] * x[1] + A[8] * x[2];
+}
+
+/* y = A^T x (y may not alias x) */
+static inline void ipe_mtv3(const double A[9], const double x[3], double y[3])
+{
+    y[0] = A[0] * x[0] + A[3] * x[1] + A[6] * x[2];
+    y[1] = A[1] * x[0] + A[4] * x[1] + A[7] * x[2];
+    y[2] = A[2] * x[0] + A[5] * x[1] + A[8] * x[2];
+}
+
+/* Cholesky factorisation of a symmetric positive definite n x n matrix (n <= 6), row-major:
+ * writes the lower factor L (A = L L^T) into Lout. Returns 0, or -1 if A is not SPD. */
+int ipe_chol(int n, const double *A, double *Lout);
+
+/* Solves L L^T x = b in place (b <- x) with the factor of ipe_chol. */
+void ipe_chol_solve(int n, const double *L, double *b);
+
+/* Eigen-decomposition of a symmetric n x n matrix (n <= 6) by cyclic Jacobi rotations:
+ * A = Q diag(w) Q^T, Q row-major with eigenvectors in its columns. Returns 0, or -1 if it
+ * did not converge. */
+int ipe_sym_eig(int n, const double *A, double *w, double *Q);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* IPE_LINALG_H */

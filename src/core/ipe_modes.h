@@ -1,0 +1,34 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later
+ *
+ * ipe_modes.h - relaxation modes of the linear drag system M dV/dt = -mu D V.
+ *
+ * In body axes the mass matrix M (6x6, SPD) and the drag matrix D = diag(pi a3 K, cr) are
+ * constant for a particle type, so A = M^-1 D is diagonalised once: with M = L L^T and
+ * L^-1 D L^-T = Q diag(lambda) Q^T, A = S diag(lambda) S^-1 with S = L^-T Q, S^-1 = Q^T L^T.
+ * The rates lambda are real and positive (per unit viscosity, [Pa^-1 s^-2]: the physical
+ * rate of mode i is mu lambda_i [s^-1]); the response times are 1/(mu lambda_i). This is
+ * what lets the exponential integrator treat drag exactly at any step size.
+ */
+#ifndef IPE_MODES_H
+#define IPE_MODES_H
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct
+{
+    double lam[6];  /* rates per unit viscosity, ascending */
+    double S[36];   /* modal matrix, columns are modes (row-major) */
+    double Si[36];  /* its inverse */
+} ipe_modes;
+
+/* Diagonalises M^-1 diag(D). Returns IPE_SUCCESS, or IPE_EINVAL if M is not SPD or a D_i
+ * is not positive, IPE_ENOCONV if the eigen-solver fails. */
+int ipe_modes_init(ipe_modes *md, const double M[36], const double D[6]);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* IPE_MODES_H */

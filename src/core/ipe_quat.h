@@ -1,0 +1,49 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later
+ *
+ * ipe_quat.h - unit quaternions for the particle orientation (MODEL §1, Eq. 10-12).
+ *
+ * q = (q0, q1, q2, q3), scalar first, |q| = 1, the active rotation body -> lab; R(q) maps lab
+ * components to body components (see ipe_conventions.h). Orientation is advanced by exact
+ * rotations (ipe_quat_rotate) so that |q| = 1 holds to rounding, not by adding increments.
+ */
+#ifndef IPE_QUAT_H
+#define IPE_QUAT_H
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* q from z-x-z Euler angles phi1, phi2, phi3 [rad] (Eq. 10). */
+void ipe_quat_from_euler(double phi1, double phi2, double phi3, double q[4]);
+
+/* R(q), Eq. 11 as corrected in MODEL §1: row-major, a_b = R a_lab. q need not be exactly
+ * unit: the matrix is computed from q/|q|. */
+void ipe_quat_to_matrix(const double q[4], double R[9]);
+
+/* The long-axis (body axis 1) direction in the lab frame: row 0 of R(q). */
+void ipe_quat_axis1(const double q[4], double e1[3]);
+
+/* Hamilton product r = a (x) b (r may alias neither a nor b). */
+void ipe_quat_mul(const double a[4], const double b[4], double r[4]);
+
+/* exp(theta/2) as a unit quaternion for a lab rotation vector theta [rad]: rotation by
+ * |theta| about theta/|theta|. Accurate for small |theta| (series). */
+void ipe_quat_exp(const double theta[3], double q[4]);
+
+/* q <- exp(theta/2) (x) q: rotates the body by the lab rotation vector theta [rad]. */
+void ipe_quat_rotate(double q[4], const double theta[3]);
+
+/* dq/dt for the lab angular velocity w [rad/s] (Eq. 12 with w_b = R w). */
+void ipe_quat_rate(const double q[4], const double w[3], double dqdt[4]);
+
+/* q <- q/|q|; returns -1 (q unchanged) if |q| is zero or not finite. */
+int ipe_quat_normalise(double q[4]);
+
+/* Rotation vector of q (log map, angle in [0, pi]): q = exp(theta/2). */
+void ipe_quat_log(const double q[4], double theta[3]);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* IPE_QUAT_H */
