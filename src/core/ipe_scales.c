@@ -1,0 +1,76 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later
+ *
+ * ipe_scales.c - response times, Stokes number and model choice (see ipe_scales.h).
+ */
+#include "ipe_scales.h"
+
+#include "ipe_linalg.h"
+#include "ipe_status.h"
+
+#include <math.h>
+
+int ipe_scales_compute(const ipe_body *b, const ipe_fluid *f, ipe_scales *out)
+{
+    if (!(f->mu > 0.0) || !isfinite(f->mu))
+    {
+        return IPE_EINVAL; /* no response time without viscosity */
+    }
+    const double mu = f->mu;
+    ipe_scales s;
+    s.tau_p = b->rho_p * b->d_eq * b->d_eq / (18.0 * mu);
+    /* The slowest and fastest modes of the coupled drag system (ipe_modes.h). */
+    s.tau_max = 1.0 / (mu * b->modes.lam[0]);
+    s.tau_min = 1.0 / (mu * b->modes.lam[5]);
+    for (int i = 0; i < 3; ++i)
+    {
+        s.tau_t[i] = b->m / (mu * b->Dt_b[i]);
+        s.tau_r[i] = b->JG_b[4 * i] / (mu * b->cr_b[i]);
+    }
+    s.v_settle = (b->m - f->rho * b->V) * sqrt(ipe_dot3(f->g, f->g)) / (mu * b->Dt_b[0]);
+    *out = s;
+    return IPE_SUCCESS;
+}
+
+double ipe_scales_stokes(const ipe_body *b, double mu, double u0, double L0)
+{
+    return b->rho_p * b->d_eq * b->d_eq * u0 / (18.0 * mu * L0);
+}
+
+double ipe_scales_sphere_terminal_velocity(const ipe_body *b, const ipe_fluid *f)
+{
+    return b->d_eq * b->d_eq * (b->rho_p - f->rho) * sqrt(ipe_dot3(f->g, f->g)) / (18.0 * f->mu);
+}
+
+int ipe_scales_select_model(const ipe_body *b, const ipe_fluid *f, double t_scale, double tol,
+                            ipe_model *model, double *err_est)
+{
+    ipe_scales s;
+    if (!(t_scale > 0.0) || !(tol > 0.0) || !isfinite(t_scale) || !isfinite(tol))
+    {
+        return IPE_EINVAL;
+    }
+    if (!(f->mu > 0.0))
+    {
+        /* Vacuum: nothing relaxes, only the inertial model is meaningful. */
+        *model = IPE_MODEL_COUPLED;
+        if (err_est)
+        {
+            *err_est = INFINITY;
+        }
+        return IPE_SUCCESS;
+    }
+    const int status = ipe_scales_compute(b, f, &s);
+    if (status != IPE_SUCCESS)
+    {
+        return status;
+    }
+    /* The inertia-free model's leading error is the lag of the velocity behind its quasi-
+     * steady value, tau times the rate of change of that value: relative error tau/t_scale. */
+    const double e = s.tau_max / t_scale;
+    *model = e <= tol ? IPE_MODEL_INERTIA_FREE : IPE_MODEL_COUPLED;
+    if (err_est)
+    {
+        *err_est = e;
+    }
+    return IPE_SUCCESS;
+}
