@@ -65,8 +65,8 @@ extern const ipe_step_type *const ipe_step_rk4;
 extern const ipe_step_type *const ipe_step_dopri5;
 extern const ipe_step_type *const ipe_step_etd2;
 
-/* NULL-terminated list of all methods. */
-extern const ipe_step_type *const ipe_step_types[];
+/* The i-th method for i = 0, 1, ...; NULL past the last one. */
+const ipe_step_type *ipe_step_type_at(int i);
 
 /* Method by name; IPE_EINVAL if unknown (the message lists the valid names). */
 int ipe_step_from_name(const char *name, const ipe_step_type **type, char *msg, size_t msglen);
