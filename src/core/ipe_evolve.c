@@ -214,12 +214,7 @@ int ipe_evolve_apply(const ipe_control *c, const ipe_body *b, const ipe_fluid *f
     {
         if (c->max_steps > 0 && n >= c->max_steps)
         {
-            *s = work;
-            if (h)
-            {
-                *h = h_local;
-            }
-            return IPE_WMAXSTEPS;
+            return IPE_EMAXSTEPS; /* *s untouched */
         }
         double taken;
         const int status = ipe_evolve_step(c, b, f, dt - t, &h_local, &taken, &work, cnt);

@@ -48,7 +48,8 @@ int ipe_evolve_step(const ipe_control *c, const ipe_body *b, const ipe_fluid *f,
                     double *h, double *h_taken, ipe_state *s, ipe_counters *cnt);
 
 /* Sub-steps *s over dt [s] in the frozen fluid f (sampled once: use it for linear fields or
- * when the caller re-samples per interval). *h as in ipe_evolve_step (may be NULL). */
+ * when the caller re-samples per interval). *h as in ipe_evolve_step (may be NULL).
+ * IPE_EMAXSTEPS if max_steps sub-steps do not reach dt; on any failure *s is unchanged. */
 int ipe_evolve_apply(const ipe_control *c, const ipe_body *b, const ipe_fluid *f, double dt,
                      double *h, ipe_state *s, ipe_counters *cnt);
 

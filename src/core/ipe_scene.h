@@ -196,6 +196,9 @@ typedef struct
     double align_angle;    /* alignment threshold [rad] (default 1 deg) */
     double n_flip[3];      /* flip normal (default (0, 1, 0)); zero vector: no flips */
     double t_tol;          /* event time tolerance [s] (0: 1e-9 t_end) */
+    double dth_max;        /* > 0 and flips detected: caps each sub-step at
+                              dth_max / (|omega| + |L|_F) so that no half-turn is skipped
+                              between two sign tests [rad] (default 0.5; 0 = no cap) */
     ipe_scene_output_fn out; /* may be NULL */
     void *user;
 } ipe_run_opts;

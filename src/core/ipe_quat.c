@@ -1,0 +1,133 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later
+ *
+ * ipe_quat.c - unit quaternions for the particle orientation (MODEL §1, Eq. 10-12).
+ * Convention (ipe_conventions.h): scalar first, q is the active rotation body -> lab, and
+ * R(q) = Rot(q)^T maps lab to body components.
+ */
+#include "ipe_quat.h"
+
+#include <math.h>
+
+void ipe_quat_from_euler(double phi1, double phi2, double phi3, double q[4])
+{
+    /* Eq. 10: q = qz(phi1) (x) qx(phi2) (x) qz(phi3), i.e. Rot = Rz(phi1) Rx(phi2) Rz(phi3). */
+    const double cp = cos(0.5 * (phi1 + phi3)), sp = sin(0.5 * (phi1 + phi3));
+    const double cm = cos(0.5 * (phi1 - phi3)), sm = sin(0.5 * (phi1 - phi3));
+    const double c2 = cos(0.5 * phi2), s2 = sin(0.5 * phi2);
+    q[0] = cp * c2;
+    q[1] = cm * s2;
+    q[2] = sm * s2;
+    q[3] = sp * c2;
+}
+
+void ipe_quat_to_matrix(const double q[4], double R[9])
+{
+    /* Eq. 11 (corrected, MODEL §1) in the homogeneous form: with s = 2/|q|^2 the matrix is
+     * that of q/|q| without a square root, so slightly non-unit stage quaternions are safe. */
+    const double n2 = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
+    const double s = 2.0 / n2;
+    const double q11 = s * q[1] * q[1], q22 = s * q[2] * q[2], q33 = s * q[3] * q[3];
+    const double q01 = s * q[0] * q[1], q02 = s * q[0] * q[2], q03 = s * q[0] * q[3];
+    const double q12 = s * q[1] * q[2], q13 = s * q[1] * q[3], q23 = s * q[2] * q[3];
+    R[0] = 1.0 - q22 - q33;
+    R[1] = q12 + q03;
+    R[2] = q13 - q02;
+    R[3] = q12 - q03;
+    R[4] = 1.0 - q11 - q33;
+    R[5] = q23 + q01;
+    R[6] = q13 + q02;
+    R[7] = q23 - q01;
+    R[8] = 1.0 - q11 - q22;
+}
+
+void ipe_quat_axis1(const double q[4], double e1[3])
+{
+    const double n2 = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
+    const double s = 2.0 / n2;
+    e1[0] = 1.0 - s * (q[2] * q[2] + q[3] * q[3]);
+    e1[1] = s * (q[1] * q[2] + q[0] * q[3]);
+    e1[2] = s * (q[1] * q[3] - q[0] * q[2]);
+}
+
+void ipe_quat_mul(const double a[4], const double b[4], double r[4])
+{
+    r[0] = a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3];
+    r[1] = a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2];
+    r[2] = a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1];
+    r[3] = a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0];
+}
+
+void ipe_quat_exp(const double theta[3], double q[4])
+{
+    const double t2 = theta[0] * theta[0] + theta[1] * theta[1] + theta[2] * theta[2];
+    double c, sinc; /* cos(t/2) and sin(t/2)/t */
+    if (t2 < 1e-6)
+    {
+        /* Taylor to t^4: the next terms are below t^6/46080 < 3e-23. */
+        c = 1.0 - t2 / 8.0 * (1.0 - t2 / 48.0);
+        sinc = 0.5 * (1.0 - t2 / 24.0 * (1.0 - t2 / 80.0));
+    }
+    else
+    {
+        const double t = sqrt(t2);
+        c = cos(0.5 * t);
+        sinc = sin(0.5 * t) / t;
+    }
+    q[0] = c;
+    q[1] = sinc * theta[0];
+    q[2] = sinc * theta[1];
+    q[3] = sinc * theta[2];
+}
+
+void ipe_quat_rotate(double q[4], const double theta[3])
+{
+    double e[4], r[4];
+    ipe_quat_exp(theta, e);
+    ipe_quat_mul(e, q, r);
+    /* One Newton step towards |q| = 1, q (3 - |q|^2)/2: removes the rounding drift of the
+     * product to second order without a square root, so |q| = 1 holds over any number of
+     * steps (a plain product would random-walk away). */
+    const double n2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2] + r[3] * r[3];
+    const double c = 1.5 - 0.5 * n2;
+    for (int i = 0; i < 4; ++i)
+    {
+        q[i] = c * r[i];
+    }
+}
+
+void ipe_quat_rate(const double q[4], const double w[3], double dqdt[4])
+{
+    /* Eq. 12, 1/2 q (x) (0, w_b) with w_b = R w, equals 1/2 (0, w) (x) q: no R needed. */
+    dqdt[0] = -0.5 * (w[0] * q[1] + w[1] * q[2] + w[2] * q[3]);
+    dqdt[1] = 0.5 * (w[0] * q[0] + w[1] * q[3] - w[2] * q[2]);
+    dqdt[2] = 0.5 * (w[1] * q[0] + w[2] * q[1] - w[0] * q[3]);
+    dqdt[3] = 0.5 * (w[2] * q[0] + w[0] * q[2] - w[1] * q[1]);
+}
+
+int ipe_quat_normalise(double q[4])
+{
+    const double n2 = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
+    if (!(n2 > 0.0) || !isfinite(n2))
+    {
+        return -1;
+    }
+    const double s = 1.0 / sqrt(n2);
+    for (int i = 0; i < 4; ++i)
+    {
+        q[i] *= s;
+    }
+    return 0;
+}
+
+void ipe_quat_log(const double q[4], double theta[3])
+{
+    /* q and -q are the same rotation: take q0 >= 0 so that the angle is in [0, pi]. */
+    const double sgn = q[0] < 0.0 ? -1.0 : 1.0;
+    const double n = sqrt(q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+    const double c = fabs(q[0]);
+    /* angle/n = 2 atan2(n, c)/n has no cancellation; its n -> 0 limit is 2/c. */
+    const double f = n > 0.0 ? 2.0 * atan2(n, c) / n : (c > 0.0 ? 2.0 / c : 0.0);
+    theta[0] = sgn * f * q[1];
+    theta[1] = sgn * f * q[2];
+    theta[2] = sgn * f * q[3];
+}
