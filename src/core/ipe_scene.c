@@ -18,6 +18,10 @@
 #include <stdio.h>
 #include <string.h>
 
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
 #define SET_MSG(...)                                                                             \
     do                                                                                           \
     {                                                                                            \
@@ -428,7 +432,7 @@ static int advance(const run_ctx *r, double t, double tau, ipe_state *s, int loc
         if (left - h_taken <= 1e-13 * tau)
             break;
         if (++guard > 10000000L)
-            return IPE_WMAXSTEPS;
+            return IPE_EMAXSTEPS;
     }
     return IPE_SUCCESS;
 }
@@ -755,8 +759,7 @@ int ipe_scene_run(const ipe_scene *sc, const ipe_body *b, const ipe_control *c,
                     s = se[first];
                     t = tev;
                     stopped = 1;
-                    if (emit(&r, t, &s, ev_flag | IPE_EVENT_END))
-                        ; /* stopping anyway */
+                    (void)emit(&r, t, &s, ev_flag | IPE_EVENT_END); /* stopping anyway */
                     break;
                 }
                 if (emit(&r, tev, &se[first], ev_flag))
@@ -809,14 +812,14 @@ int ipe_scene_run(const ipe_scene *sc, const ipe_body *b, const ipe_control *c,
         }
         if (c->max_steps > 0 && res->cnt.steps > c->max_steps)
         {
-            st = IPE_WMAXSTEPS;
+            st = IPE_EMAXSTEPS;
             SET_MSG("scene run: more than %ld sub-steps before t_end", c->max_steps);
             break;
         }
     }
     res->t = t;
     res->s = s;
-    if (st < 0 || st == IPE_WMAXSTEPS)
+    if (st < 0)
     {
         res->stop = IPE_STOP_ERROR;
         return st;
