@@ -1,0 +1,283 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later
+ *
+ * test_step.c - the integrators: exactness, observed order of convergence, stability where
+ * explicit methods fail, the stiff limit, and error handling (ipe_step.h).
+ */
+#include "ipe_dynamics.h"
+#include "ipe_quat.h"
+#include "ipe_scales.h"
+#include "ipe_status.h"
+#include "ipe_step.h"
+#include "problems.h"
+
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+/* cmocka after the standard headers it needs */
+#include <cmocka.h>
+
+static ipe_body make_body(ipe_params p)
+{
+    ipe_body b;
+    char msg[IPE_MSG_LEN];
+    const int status = ipe_body_init(&b, &p, msg, sizeof msg);
+    if (status < 0)
+    {
+        fail_msg("ipe_body_init: %s", msg);
+    }
+    return b;
+}
+
+/* n fixed steps of size h; returns the status of the first failure. */
+static int run_fixed(const ipe_step_type *t, const ipe_body *b, ipe_model model,
+                     const ipe_fluid *f, double h, int n, ipe_state *s)
+{
+    for (int i = 0; i < n; ++i)
+    {
+        const int status = ipe_step_apply(t, b, model, f, h, s, s, NULL, NULL);
+        if (status < 0)
+        {
+            return status;
+        }
+    }
+    return IPE_SUCCESS;
+}
+
+static ipe_state at_rest(double phi1, double phi2, double phi3)
+{
+    ipe_state s;
+    memset(&s, 0, sizeof s);
+    ipe_quat_from_euler(phi1, phi2, phi3, s.q);
+    return s;
+}
+
+/* Settling of a homogeneous spheroid from rest in still air (CASES B, rho_ratio 1): with no
+ * torque the orientation stays, and along each body axis v_i = v_inf,i (1 - e^{-t/tau_i}),
+ * x_i = v_inf,i (t - tau_i (1 - e^{-t/tau_i})) with tau_i = m/(pi mu a3 K_i) and
+ * v_inf,i = (m - rho_f V) g_i/(pi mu a3 K_i). etd2 is exact for linear drag with constant
+ * forcing, so it must reproduce this at any step - here 0.3 tau_min to 1e6 tau_max. */
+static void test_etd2_exact_settling_any_step(void **state)
+{
+    (void)state;
+    const ipe_body b = make_body(problem_settling_params(1.0));
+    const ipe_fluid f = problem_still_air();
+    ipe_scales sc;
+    assert_int_equal(ipe_scales_compute(&b, &f, &sc), IPE_SUCCESS);
+    const double steps[] = {0.3 * sc.tau_min, 10.0 * sc.tau_max, 1e6 * sc.tau_max};
+    for (size_t k = 0; k < sizeof steps / sizeof steps[0]; ++k)
+    {
+        ipe_state s = at_rest(0.3, 1.1, -0.7); /* fully 3-D orientation */
+        const ipe_state s0 = s;
+        const double h = steps[k];
+        const int n = 7;
+        assert_int_equal(run_fixed(ipe_step_etd2, &b, IPE_MODEL_COUPLED, &f, h, n, &s),
+                         IPE_SUCCESS);
+        double R[9], g_b[3], x_b[3], v_b[3];
+        ipe_quat_to_matrix(s0.q, R);
+        ipe_mv3(R, f.g, g_b);
+        const double t = n * h;
+        for (int i = 0; i < 3; ++i)
+        {
+            const double drag = f.mu * b.Dt_b[i], tau = b.m / drag;
+            const double vinf = (b.m - f.rho * b.V) * g_b[i] / drag;
+            v_b[i] = vinf * -expm1(-t / tau);
+            x_b[i] = vinf * (t + tau * expm1(-t / tau));
+        }
+        double x[3], v[3];
+        ipe_mtv3(R, x_b, x);
+        ipe_mtv3(R, v_b, v);
+        const double xs = sqrt(ipe_dot3(x, x)), vs = sqrt(ipe_dot3(v, v));
+        for (int i = 0; i < 3; ++i)
+        {
+            assert_true(fabs(s.x[i] - x[i]) < 1e-10 * xs);
+            assert_true(fabs(s.v[i] - v[i]) < 1e-10 * vs);
+        }
+        for (int i = 0; i < 4; ++i)
+        {
+            assert_true(fabs(s.q[i] - s0.q[i]) < 1e-14);
+        }
+    }
+}
+
+/* Stability where explicit methods fail: the inhomogeneous CASES B particle settling from
+ * rest at phi1 = -45 deg excites every drag mode. RK4's stability interval on the negative
+ * real axis is [-2.785, 0]: at h = 0.9 * 2.785 tau_min it settles, at 1.5 * 2.785 tau_min
+ * it blows up (a non-finite result is reported, never returned). etd2 at 1e6 tau_min is fine. */
+static void test_rk4_stability_limit(void **state)
+{
+    (void)state;
+    const ipe_body b = make_body(problem_settling_params(1.25));
+    const ipe_fluid f = problem_still_air();
+    ipe_scales sc;
+    assert_int_equal(ipe_scales_compute(&b, &f, &sc), IPE_SUCCESS);
+    const double h_lim = 2.785 * sc.tau_min;
+    const int n = 4000;
+
+    ipe_state s = at_rest(-M_PI / 4, 0.0, 0.0);
+    assert_int_equal(run_fixed(ipe_step_rk4, &b, IPE_MODEL_COUPLED, &f, 0.9 * h_lim, n, &s),
+                     IPE_SUCCESS);
+    assert_true(fabs(s.v[1]) < 2.0 * sc.v_settle);
+
+    s = at_rest(-M_PI / 4, 0.0, 0.0);
+    assert_int_equal(run_fixed(ipe_step_rk4, &b, IPE_MODEL_COUPLED, &f, 1.5 * h_lim, n, &s),
+                     IPE_ENONFINITE);
+
+    s = at_rest(-M_PI / 4, 0.0, 0.0);
+    assert_int_equal(run_fixed(ipe_step_etd2, &b, IPE_MODEL_COUPLED, &f, 1e6 * sc.tau_min, 20, &s),
+                     IPE_SUCCESS);
+    assert_true(fabs(sqrt(ipe_dot3(s.v, s.v))) < 2.0 * sc.v_settle);
+}
+
+/* Observed order of convergence from three step sizes (h, h/2, h/4), Richardson style:
+ * p = log2(|y_h - y_h/2| / |y_h/2 - y_h/4|). A fully 3-D problem: an inclusion (mhat 0.1,
+ * CASES C particle) spinning in simple shear with gravity, interval of a few tau, steps
+ * below the explicit limit. Expected: rk4 4, dopri5 5, etd2 2. */
+static double state_distance(const ipe_state *a, const ipe_state *c, const ipe_state *s0)
+{
+    double dx = 0.0, dv = 0.0, dq = 0.0, dw = 0.0, sx = 0.0, sv = 0.0, sw = 0.0;
+    for (int i = 0; i < 3; ++i)
+    {
+        dx += pow(a->x[i] - c->x[i], 2), sx += pow(a->x[i] - s0->x[i], 2);
+        dv += pow(a->v[i] - c->v[i], 2), sv += pow(a->v[i], 2);
+        dw += pow(a->w[i] - c->w[i], 2), sw += pow(a->w[i], 2);
+    }
+    for (int i = 0; i < 4; ++i)
+    {
+        dq += pow(a->q[i] - c->q[i], 2);
+    }
+    return sqrt(dx / sx) + sqrt(dv / sv) + sqrt(dq) + sqrt(dw / sw);
+}
+
+static double observed_order(const ipe_step_type *t, int n0)
+{
+    const ipe_body b = make_body(problem_shear_params(0.1));
+    const double x0[3] = {0.0, 2e-5, 0.0};
+    ipe_fluid f = problem_shear(726.0, x0);
+    f.g[1] = -G_ACC;
+    ipe_scales sc;
+    if (ipe_scales_compute(&b, &f, &sc) != IPE_SUCCESS)
+    {
+        fail();
+    }
+    ipe_state s0 = problem_generic_state();
+    memcpy(s0.x, x0, sizeof s0.x);
+    const double T = 4.0 * sc.tau_max;
+    ipe_state y[3];
+    for (int k = 0; k < 3; ++k)
+    {
+        const int n = n0 << k;
+        y[k] = s0;
+        if (run_fixed(t, &b, IPE_MODEL_COUPLED, &f, T / n, n, &y[k]) != IPE_SUCCESS)
+        {
+            fail();
+        }
+    }
+    const double e1 = state_distance(&y[0], &y[1], &s0), e2 = state_distance(&y[1], &y[2], &s0);
+    return log2(e1 / e2);
+}
+
+static void test_order_rk4(void **state)
+{
+    (void)state;
+    const double p = observed_order(ipe_step_rk4, 64);
+    print_message("rk4 observed order %.3f\n", p);
+    assert_true(p > 3.7 && p < 4.4);
+}
+
+static void test_order_dopri5(void **state)
+{
+    (void)state;
+    const double p = observed_order(ipe_step_dopri5, 48);
+    print_message("dopri5 observed order %.3f\n", p);
+    assert_true(p > 4.6 && p < 5.5);
+}
+
+static void test_order_etd2(void **state)
+{
+    (void)state;
+    const double p = observed_order(ipe_step_etd2, 64);
+    print_message("etd2 observed order %.3f\n", p);
+    assert_true(p > 1.8 && p < 2.3);
+}
+
+/* The stiff limit (MODEL §5): with h >> tau_max etd2 follows the inertia-free motion. The
+ * CASES B inhomogeneous particle turning heavy end down in still air, 10 s in steps of
+ * ~6000 tau_max, against the inertia-free model integrated tightly by dopri5: the long-axis
+ * directions agree to 1e-3 rad and the displacements to 1e-3 relative. */
+static void test_etd2_stiff_limit_is_inertia_free(void **state)
+{
+    (void)state;
+    const ipe_body b = make_body(problem_settling_params(1.25));
+    const ipe_fluid f = problem_still_air();
+    const double T = 10.0;
+    ipe_state a = at_rest(-M_PI / 4, 0.0, 0.0), c = a;
+    assert_int_equal(run_fixed(ipe_step_etd2, &b, IPE_MODEL_COUPLED, &f, T / 200, 200, &a),
+                     IPE_SUCCESS);
+    assert_int_equal(ipe_dynamics_inertia_free(&b, &f, c.x, c.q, c.v, c.w), IPE_SUCCESS);
+    assert_int_equal(
+        run_fixed(ipe_step_dopri5, &b, IPE_MODEL_INERTIA_FREE, &f, T / 2000, 2000, &c),
+        IPE_SUCCESS);
+    double ea[3], ec[3], cr[3];
+    ipe_quat_axis1(a.q, ea);
+    ipe_quat_axis1(c.q, ec);
+    ipe_cross3(ea, ec, cr);
+    const double angle = atan2(sqrt(ipe_dot3(cr, cr)), ipe_dot3(ea, ec));
+    print_message("stiff limit: axis angle %.3g rad, cos(x1) %.6f vs %.6f\n", angle, ea[0], ec[0]);
+    assert_true(angle < 1e-3);
+    assert_true(fabs(ea[0] - cos(M_PI / 4)) > 0.05); /* it did turn: the check is not idle */
+    const double ds = sqrt(ipe_dot3(c.x, c.x));
+    for (int i = 0; i < 3; ++i)
+    {
+        assert_true(fabs(a.x[i] - c.x[i]) < 1e-3 * ds);
+    }
+}
+
+/* Error handling: bad step sizes, the wrong model, NaN input; a failed step leaves the
+ * output untouched. */
+static void test_step_errors(void **state)
+{
+    (void)state;
+    const ipe_body b = make_body(problem_settling_params(1.25));
+    ipe_fluid f = problem_still_air();
+    const ipe_state s = at_rest(0.1, 0.2, 0.3);
+    ipe_state out;
+    memset(&out, 0x5a, sizeof out);
+    const ipe_state guard = out;
+    assert_int_equal(ipe_step_apply(ipe_step_etd2, &b, IPE_MODEL_COUPLED, &f, 0.0, &s, &out,
+                                    NULL, NULL),
+                     IPE_EINVAL);
+    assert_int_equal(ipe_step_apply(ipe_step_etd2, &b, IPE_MODEL_COUPLED, &f, NAN, &s, &out,
+                                    NULL, NULL),
+                     IPE_EINVAL);
+    assert_int_equal(ipe_step_apply(ipe_step_etd2, &b, IPE_MODEL_INERTIA_FREE, &f, 1e-6, &s,
+                                    &out, NULL, NULL),
+                     IPE_EMODEL);
+    f.u[0] = NAN;
+    assert_int_equal(ipe_step_apply(ipe_step_etd2, &b, IPE_MODEL_COUPLED, &f, 1e-6, &s, &out,
+                                    NULL, NULL),
+                     IPE_ENONFINITE);
+    assert_memory_equal(&out, &guard, sizeof out);
+
+    const ipe_step_type *t = NULL;
+    char msg[IPE_MSG_LEN];
+    assert_int_equal(ipe_step_from_name("etd2", &t, msg, sizeof msg), IPE_SUCCESS);
+    assert_ptr_equal(t, ipe_step_etd2);
+    assert_int_equal(ipe_step_from_name("rk45", &t, msg, sizeof msg), IPE_EINVAL);
+    assert_non_null(strstr(msg, "rk45"));
+    assert_non_null(strstr(msg, "etd2, dopri5, rk4"));
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_etd2_exact_settling_any_step),
+        cmocka_unit_test(test_rk4_stability_limit),
+        cmocka_unit_test(test_order_rk4),
+        cmocka_unit_test(test_order_dopri5),
+        cmocka_unit_test(test_order_etd2),
+        cmocka_unit_test(test_etd2_stiff_limit_is_inertia_free),
+        cmocka_unit_test(test_step_errors),
+    };
+    return cmocka_run_group_tests_name("step", tests, NULL, NULL);
+}
