@@ -1,0 +1,60 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later
+ *
+ * ipe_fluid.c - the linearised fluid sample seen by one particle over one sub-step.
+ */
+#include "ipe_fluid.h"
+
+#include "ipe_status.h"
+
+#include <math.h>
+#include <stdio.h>
+
+void ipe_fluid_velocity(const ipe_fluid *f, const double x[3], double u[3])
+{
+    const double d0 = x[0] - f->x0[0], d1 = x[1] - f->x0[1], d2 = x[2] - f->x0[2];
+    const double *L = f->L;
+    u[0] = f->u[0] + L[0] * d0 + L[1] * d1 + L[2] * d2;
+    u[1] = f->u[1] + L[3] * d0 + L[4] * d1 + L[5] * d2;
+    u[2] = f->u[2] + L[6] * d0 + L[7] * d1 + L[8] * d2;
+}
+
+int ipe_fluid_check(const ipe_fluid *f, char *msg, size_t msglen)
+{
+    const char *bad = NULL;
+    for (int i = 0; i < 3 && !bad; ++i)
+    {
+        bad = !isfinite(f->x0[i]) ? "x0" : !isfinite(f->u[i]) ? "u" : !isfinite(f->g[i]) ? "g" : NULL;
+    }
+    for (int i = 0; i < 9 && !bad; ++i)
+    {
+        bad = !isfinite(f->L[i]) ? "L" : NULL;
+    }
+    if (!bad)
+    {
+        bad = !isfinite(f->rho) ? "rho" : !isfinite(f->mu) ? "mu" : NULL;
+    }
+    if (bad)
+    {
+        if (msg && msglen > 0)
+        {
+            snprintf(msg, msglen, "fluid %s: non-finite value", bad);
+        }
+        return IPE_ENONFINITE;
+    }
+    if (f->rho < 0.0 || f->mu < 0.0 || (f->mu == 0.0 && f->rho > 0.0))
+    {
+        if (msg && msglen > 0)
+        {
+            snprintf(msg, msglen,
+                     "fluid rho = %g, mu = %g: need rho >= 0 and mu > 0, or rho = mu = 0 "
+                     "(vacuum)",
+                     f->rho, f->mu);
+        }
+        return IPE_EINVAL;
+    }
+    if (msg && msglen > 0)
+    {
+        msg[0] = '\0';
+    }
+    return IPE_SUCCESS;
+}

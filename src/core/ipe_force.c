@@ -1,0 +1,92 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later
+ *
+ * ipe_force.c - forces and torques on an inhomogeneous prolate spheroid (MODEL §3-4).
+ *
+ * Drag and the Jeffery torque are diagonal (plus the strain coupling) in body axes, so both
+ * are evaluated there and rotated back once: F_d = mu R^T diag(Dt_b) R (u - v_G) (Eq. 34),
+ * T'/mu = cr (Omega' - w') + cs (0, d'13, -d'12) (Eq. 47 corrected, ipe_resistance.h).
+ */
+#include "ipe_force.h"
+
+#include "ipe_linalg.h"
+
+void ipe_force_fluid_rotation(const double L[9], const double R[9], double Omega_b[3],
+                              double d_b[9])
+{
+    /* A = R L R^T; d' and w' are its symmetric and antisymmetric parts (MODEL §4). */
+    double T[9], A[9];
+    for (int i = 0; i < 3; ++i)
+    {
+        for (int j = 0; j < 3; ++j)
+        {
+            T[3 * i + j] = R[3 * i] * L[j] + R[3 * i + 1] * L[3 + j] + R[3 * i + 2] * L[6 + j];
+        }
+    }
+    for (int i = 0; i < 3; ++i)
+    {
+        for (int j = 0; j < 3; ++j)
+        {
+            A[3 * i + j] =
+                T[3 * i] * R[3 * j] + T[3 * i + 1] * R[3 * j + 1] + T[3 * i + 2] * R[3 * j + 2];
+        }
+    }
+    for (int i = 0; i < 3; ++i)
+    {
+        for (int j = 0; j < 3; ++j)
+        {
+            d_b[3 * i + j] = 0.5 * (A[3 * i + j] + A[3 * j + i]);
+        }
+    }
+    /* Omega'1 = w'32, Omega'2 = w'13, Omega'3 = w'21 (0-based: w'[2][1], w'[0][2], w'[1][0]). */
+    Omega_b[0] = 0.5 * (A[7] - A[5]);
+    Omega_b[1] = 0.5 * (A[2] - A[6]);
+    Omega_b[2] = 0.5 * (A[3] - A[1]);
+}
+
+void ipe_force_loads(const ipe_body *b, const ipe_fluid *f, const ipe_state *s,
+                     const double R[9], ipe_loads *out)
+{
+    const double mu = f->mu;
+
+    /* Drag at G (Eq. 34) with the fluid velocity at x_G. */
+    double u[3], rel[3], rel_b[3];
+    ipe_fluid_velocity(f, s->x, u);
+    for (int i = 0; i < 3; ++i)
+    {
+        rel[i] = u[i] - s->v[i];
+    }
+    ipe_mv3(R, rel, rel_b);
+    const double Fd_b[3] = {mu * b->Dt_b[0] * rel_b[0], mu * b->Dt_b[1] * rel_b[1],
+                            mu * b->Dt_b[2] * rel_b[2]};
+    ipe_mtv3(R, Fd_b, out->drag);
+
+    /* Gravity at C, buoyancy at G (Eq. 32-33), torque of gravity about G (Eq. 43-45). */
+    double rC[3];
+    ipe_mtv3(R, b->rC_b, rC);
+    for (int i = 0; i < 3; ++i)
+    {
+        out->gravity[i] = b->m * f->g[i];
+        out->buoyancy[i] = -f->rho * b->V * f->g[i];
+    }
+    ipe_cross3(rC, out->gravity, out->T_grav_G);
+
+    /* Jeffery torque. The fluid spin Omega = 1/2 curl u is a pseudo-vector, so Omega' = R Omega
+     * (det R = +1); only d'12 = e'1.d e'2 and d'13 = e'1.d e'3 are needed, with e'_i the rows
+     * of R: cheaper than the full R d R^T of ipe_force_fluid_rotation. */
+    const double *L = f->L;
+    const double Om[3] = {0.5 * (L[7] - L[5]), 0.5 * (L[2] - L[6]), 0.5 * (L[3] - L[1])};
+    double Om_b[3], w_b[3], de1[3];
+    ipe_mv3(R, Om, Om_b);
+    ipe_mv3(R, s->w, w_b);
+    for (int i = 0; i < 3; ++i)
+    {
+        /* (d e'1)_i with d = (L + L^T)/2 */
+        de1[i] = 0.5 * ((L[3 * i] + L[i]) * R[0] + (L[3 * i + 1] + L[3 + i]) * R[1] +
+                        (L[3 * i + 2] + L[6 + i]) * R[2]);
+    }
+    const double d12 = ipe_dot3(de1, R + 3), d13 = ipe_dot3(de1, R + 6);
+    const double Tj_b[3] = {mu * b->cr_b[0] * (Om_b[0] - w_b[0]),
+                            mu * (b->cs_b * d13 + b->cr_b[1] * (Om_b[1] - w_b[1])),
+                            mu * (-b->cs_b * d12 + b->cr_b[2] * (Om_b[2] - w_b[2]))};
+    ipe_mtv3(R, Tj_b, out->jeffery);
+}
