@@ -6,6 +6,7 @@
  */
 #include "ipe_dynamics.h"
 #include "ipe_evolve.h"
+#include "ipe_linalg.h"
 #include "ipe_quat.h"
 #include "ipe_scales.h"
 #include "ipe_status.h"

@@ -4,6 +4,7 @@
  * explicit methods fail, the stiff limit, and error handling (ipe_step.h).
  */
 #include "ipe_dynamics.h"
+#include "ipe_linalg.h"
 #include "ipe_quat.h"
 #include "ipe_scales.h"
 #include "ipe_status.h"
@@ -101,7 +102,8 @@ static void test_etd2_exact_settling_any_step(void **state)
 }
 
 /* Stability where explicit methods fail: the inhomogeneous CASES B particle settling from
- * rest at phi1 = -45 deg excites every drag mode. RK4's stability interval on the negative
+ * rest at phi1 = -45 deg with a slight spin (1 rad/s about each axis, so that every drag mode,
+ * including the fastest, spin about the long axis, is excited). RK4's stability interval on the negative
  * real axis is [-2.785, 0]: at h = 0.9 * 2.785 tau_min it settles, at 1.5 * 2.785 tau_min
  * it blows up (a non-finite result is reported, never returned). etd2 at 1e6 tau_min is fine. */
 static void test_rk4_stability_limit(void **state)
@@ -113,17 +115,18 @@ static void test_rk4_stability_limit(void **state)
     assert_int_equal(ipe_scales_compute(&b, &f, &sc), IPE_SUCCESS);
     const double h_lim = 2.785 * sc.tau_min;
     const int n = 4000;
+    const ipe_state s0 = {{0.0}, {0.0}, {cos(M_PI / 8), 0.0, 0.0, -sin(M_PI / 8)}, {1.0, 1.0, 1.0}};
 
-    ipe_state s = at_rest(-M_PI / 4, 0.0, 0.0);
+    ipe_state s = s0;
     assert_int_equal(run_fixed(ipe_step_rk4, &b, IPE_MODEL_COUPLED, &f, 0.9 * h_lim, n, &s),
                      IPE_SUCCESS);
     assert_true(fabs(s.v[1]) < 2.0 * sc.v_settle);
 
-    s = at_rest(-M_PI / 4, 0.0, 0.0);
+    s = s0;
     assert_int_equal(run_fixed(ipe_step_rk4, &b, IPE_MODEL_COUPLED, &f, 1.5 * h_lim, n, &s),
                      IPE_ENONFINITE);
 
-    s = at_rest(-M_PI / 4, 0.0, 0.0);
+    s = s0;
     assert_int_equal(run_fixed(ipe_step_etd2, &b, IPE_MODEL_COUPLED, &f, 1e6 * sc.tau_min, 20, &s),
                      IPE_SUCCESS);
     assert_true(fabs(sqrt(ipe_dot3(s.v, s.v))) < 2.0 * sc.v_settle);
