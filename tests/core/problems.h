@@ -104,4 +104,25 @@ static inline ipe_state problem_generic_state(void)
     return s;
 }
 
+/* CASES §D pipe particle: lambda 14, a3 0.5 um (d_eq 2.41 um), rho 2560 with the total mass
+ * held fixed, d_s = 0.15 d_eq at (0.8 a1, 0, 0), mass ratio mhat. mhat = 0: homogeneous. */
+static inline ipe_params problem_pipe_params(double mhat)
+{
+    ipe_params p;
+    memset(&p, 0, sizeof p);
+    p.lambda = 14.0;
+    p.a3 = 0.5e-6;
+    p.rho_e = 2560.0;
+    p.d_s = 0.15 * 2.0 * p.a3 * cbrt(p.lambda);
+    p.inclusion = mhat == 0.0 ? IPE_INCLUSION_NONE : IPE_INCLUSION_FIXED_MASS;
+    p.mass_ratio = mhat;
+    p.r_s_b[0] = 0.8 * p.lambda * p.a3;
+    if (mhat == 0.0)
+    {
+        p.d_s = 0.0;
+        p.r_s_b[0] = 0.0;
+    }
+    return p;
+}
+
 #endif /* IPE_TEST_PROBLEMS_H */

@@ -1,0 +1,559 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later
+ *
+ * test_scene.c - mesh-free scenes and the run driver (ipe_scene.h) against analytic values:
+ * Poiseuille sampling (CASES §D), the still-air alignment law (CASES §A4), the critical shear
+ * rate (CASES §A5), the Jeffery period (CASES §A3), wall-contact location, output timing and
+ * the error paths. Analytic references are computed here from MODEL.md's formulas, not from
+ * the library.
+ */
+#include "ipe_body.h"
+#include "ipe_dynamics.h"
+#include "ipe_evolve.h"
+#include "ipe_quat.h"
+#include "ipe_scales.h"
+#include "ipe_scene.h"
+#include "ipe_status.h"
+#include "problems.h"
+
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+/* cmocka after the standard headers it needs */
+#include <cmocka.h>
+
+#define DEG (M_PI / 180.0)
+
+#define CHECK_CLOSE(a, b, tol)                                                                  \
+    do                                                                                          \
+    {                                                                                           \
+        const double a_ = (a), b_ = (b), t_ = (tol);                                            \
+        if (!(fabs(a_ - b_) <= t_))                                                              \
+            fail_msg("%s = %.12g, expected %.12g within %.3g", #a, a_, b_, t_);                  \
+    } while (0)
+
+static ipe_body make_body(ipe_params p)
+{
+    ipe_body b;
+    char msg[IPE_MSG_LEN];
+    const int status = ipe_body_init(&b, &p, msg, sizeof msg);
+    if (status < 0)
+        fail_msg("ipe_body_init: %s", msg);
+    return b;
+}
+
+/* MODEL §4 Gallily-Cohen integrals and §3 K11, written out independently of the library. */
+static void model_alpha_gamma(double l, double *a0, double *g0)
+{
+    const double s = sqrt(l * l - 1.0), lg = log((l - s) / (l + s));
+    *a0 = l * l / (l * l - 1.0) + l / (2.0 * s * s * s) * lg;
+    *g0 = -2.0 / (l * l - 1.0) - l / (s * s * s) * lg;
+}
+
+static double model_K11(double l)
+{
+    const double s = sqrt(l * l - 1.0);
+    return 8.0 * s * s * s / ((2.0 * l * l - 1.0) * log(l + s) - l * s);
+}
+
+/* C_perp = 16 pi mu a3^3 lambda / (3 (alpha0 + lambda^2 gamma0)) (CASES §A4). */
+static double model_Cperp(double l, double a3, double mu)
+{
+    double a0, g0;
+    model_alpha_gamma(l, &a0, &g0);
+    return 16.0 * M_PI * mu * a3 * a3 * a3 * l / (3.0 * (a0 + l * l * g0));
+}
+
+/* Mass m and barycentre offset l = |rC| from MODEL §2, density-ratio inclusion on axis 1. */
+static void model_mass(const ipe_params *p, double *m, double *ell)
+{
+    const double a3 = p->d_eq / (2.0 * cbrt(p->lambda));
+    const double V = 4.0 / 3.0 * M_PI * p->lambda * a3 * a3 * a3;
+    const double rs = 0.5 * p->d_s;
+    const double dm = (p->rho_ratio - 1.0) * p->rho_e * 4.0 / 3.0 * M_PI * rs * rs * rs;
+    *m = p->rho_e * V + dm;
+    *ell = dm * p->r_s_b[0] / *m;
+}
+
+/* ---------------------------------------------------------------------------------- */
+/* CASES §D: Poiseuille u1 = 2U(1 - r^2/R^2) and its exact gradient; vorticity 726 1/s at
+ * x2 = -1.65 mm (paper Sec. 4.4). */
+static void test_poiseuille_sampling(void **state)
+{
+    ipe_scene sc;
+    ipe_fluid f;
+    const double g[3] = {0.0, -G_ACC, 0.0}, D = 4.2e-3, U = 0.485, R = 0.5 * D;
+    const double pts[4][3] = {{0, 0, 0}, {0.3, -1.65e-3, 0}, {-1.0, 0.7e-3, -1.1e-3},
+                              {2.0, 0, 2.0e-3}};
+    (void)state;
+    ipe_scene_poiseuille(&sc, AIR_RHO, AIR_MU, g, D, U);
+    assert_int_equal(ipe_scene_check(&sc, NULL, 0), IPE_SUCCESS);
+    for (int k = 0; k < 4; ++k)
+    {
+        const double *x = pts[k], r2 = x[1] * x[1] + x[2] * x[2];
+        assert_int_equal(ipe_scene_sample(&sc, x, 0.0, &f), IPE_SUCCESS);
+        CHECK_CLOSE(f.u[0], 2.0 * U * (1.0 - r2 / (R * R)), 1e-14);
+        CHECK_CLOSE(f.u[1], 0.0, 0.0);
+        CHECK_CLOSE(f.u[2], 0.0, 0.0);
+        CHECK_CLOSE(f.L[1], -4.0 * U * x[1] / (R * R), 1e-10);
+        CHECK_CLOSE(f.L[2], -4.0 * U * x[2] / (R * R), 1e-10);
+        for (int i = 3; i < 9; ++i)
+            CHECK_CLOSE(f.L[i], 0.0, 0.0);
+        CHECK_CLOSE(f.L[0], 0.0, 0.0);
+        CHECK_CLOSE(f.rho, AIR_RHO, 0.0);
+        CHECK_CLOSE(f.mu, AIR_MU, 0.0);
+        CHECK_CLOSE(f.g[1], -G_ACC, 0.0);
+        for (int i = 0; i < 3; ++i)
+            CHECK_CLOSE(f.x0[i], x[i], 0.0);
+        /* the linear extension reproduces a finite-difference derivative */
+        {
+            ipe_fluid f2;
+            ipe_fluid f3;
+            double xp[3] = {x[0], x[1] + 1e-7, x[2]}, xm[3] = {x[0], x[1] - 1e-7, x[2]};
+            ipe_scene_sample(&sc, xp, 0.0, &f2);
+            ipe_scene_sample(&sc, xm, 0.0, &f3);
+            CHECK_CLOSE((f2.u[0] - f3.u[0]) / 2e-7, f.L[1], 1e-3);
+        }
+    }
+    /* vorticity |w3| = |du1/dx2| at x2 = -1.65 mm: 726 1/s to the paper's precision */
+    {
+        const double x[3] = {0.0, -1.65e-3, 0.0};
+        ipe_scene_sample(&sc, x, 0.0, &f);
+        CHECK_CLOSE(fabs(f.L[1]), 726.0, 0.5);
+    }
+}
+
+/* Linear scene u = u0 + L x with the given gradient; simple shear (Eq. 48); vacuum and still. */
+static void test_linear_still_vacuum_sampling(void **state)
+{
+    ipe_scene sc;
+    ipe_fluid f;
+    const double g[3] = {1.0, -2.0, 3.0}, u0[3] = {0.1, -0.2, 0.3};
+    const double L[9] = {1, 2, 3, -4, 5, 6, 7, -8, 9}, x[3] = {0.01, -0.02, 0.03};
+    (void)state;
+    ipe_scene_linear(&sc, AIR_RHO, AIR_MU, g, u0, L);
+    assert_int_equal(ipe_scene_sample(&sc, x, 1.0, &f), IPE_SUCCESS);
+    for (int i = 0; i < 3; ++i)
+    {
+        double u = u0[i];
+        for (int j = 0; j < 3; ++j)
+            u += L[3 * i + j] * x[j];
+        CHECK_CLOSE(f.u[i], u, 1e-15);
+        CHECK_CLOSE(f.g[i], g[i], 0.0);
+    }
+    for (int i = 0; i < 9; ++i)
+        CHECK_CLOSE(f.L[i], L[i], 0.0);
+    ipe_scene_shear(&sc, AIR_RHO, AIR_MU, g, 726.0);
+    ipe_scene_sample(&sc, x, 0.0, &f);
+    CHECK_CLOSE(f.u[0], 726.0 * x[1], 1e-15);
+    CHECK_CLOSE(f.L[1], 726.0, 0.0);
+    ipe_scene_vacuum(&sc, g);
+    ipe_scene_sample(&sc, x, 0.0, &f);
+    assert_true(f.rho == 0.0 && f.mu == 0.0 && f.u[0] == 0.0);
+    assert_int_equal(ipe_fluid_check(&f, NULL, 0), IPE_SUCCESS);
+    ipe_scene_still(&sc, AIR_RHO, AIR_MU, g);
+    ipe_scene_sample(&sc, x, 0.0, &f);
+    assert_true(f.u[0] == 0.0 && f.L[1] == 0.0 && f.mu == AIR_MU);
+}
+
+/* Bad scenes, bad run options and a start touching the wall are rejected with a message. */
+static void test_errors(void **state)
+{
+    ipe_scene sc;
+    char msg[IPE_MSG_LEN];
+    const double g[3] = {0, -G_ACC, 0};
+    ipe_scene_kind k;
+    (void)state;
+    ipe_scene_still(&sc, -1.0, AIR_MU, g);
+    assert_int_equal(ipe_scene_check(&sc, msg, sizeof msg), IPE_EINVAL);
+    assert_non_null(strstr(msg, "rho"));
+    ipe_scene_still(&sc, AIR_RHO, 0.0, g);
+    assert_int_equal(ipe_scene_check(&sc, msg, sizeof msg), IPE_EINVAL);
+    assert_non_null(strstr(msg, "mu"));
+    ipe_scene_poiseuille(&sc, AIR_RHO, AIR_MU, g, 0.0, 0.485);
+    assert_int_equal(ipe_scene_check(&sc, msg, sizeof msg), IPE_EINVAL);
+    assert_non_null(strstr(msg, "D"));
+    ipe_scene_still(&sc, AIR_RHO, AIR_MU, g);
+    sc.g[0] = NAN;
+    assert_int_equal(ipe_scene_check(&sc, msg, sizeof msg), IPE_ENONFINITE);
+    assert_int_equal(ipe_scene_kind_from_name("pipe", &k, msg, sizeof msg), IPE_EINVAL);
+    assert_non_null(strstr(msg, "poiseuille"));
+    assert_int_equal(ipe_scene_kind_from_name("shear", &k, msg, sizeof msg), IPE_SUCCESS);
+    assert_int_equal(k, IPE_SCENE_LINEAR);
+    {
+        const ipe_body b = make_body(problem_pipe_params(0.1));
+        ipe_control c;
+        ipe_run_opts o;
+        ipe_run_result res;
+        ipe_init in;
+        ipe_state s;
+        ipe_scene_poiseuille(&sc, AIR_RHO, AIR_MU, g, 4.2e-3, 0.485);
+        ipe_control_default(&c, &b);
+        ipe_init_default(&in);
+        in.x[1] = -2.1e-3 + 0.5 * b.a[0]; /* the long axis along x2 pokes through the wall */
+        in.euler[0] = -90.0 * DEG;
+        assert_int_equal(ipe_scene_initial_state(&sc, &b, &in, &s, msg, sizeof msg),
+                         IPE_SUCCESS);
+        ipe_run_opts_default(&o, 0.1);
+        o.wall = IPE_WALL_SURFACE;
+        assert_int_equal(ipe_scene_run(&sc, &b, &c, &s, &o, &res, msg, sizeof msg), IPE_EINVAL);
+        assert_non_null(strstr(msg, "wall"));
+        o.wall = IPE_WALL_CENTRE; /* the centre is inside: fine */
+        o.t_end = -1.0;
+        assert_int_equal(ipe_scene_run(&sc, &b, &c, &s, &o, &res, msg, sizeof msg), IPE_EINVAL);
+        assert_non_null(strstr(msg, "t_end"));
+        /* inertia-free initial velocities need a fluid */
+        ipe_scene_vacuum(&sc, g);
+        in.w_mode = IPE_INIT_FLUID;
+        assert_int_equal(ipe_scene_initial_state(&sc, &b, &in, &s, msg, sizeof msg),
+                         IPE_EINVAL);
+        assert_non_null(strstr(msg, "vacuum"));
+    }
+}
+
+/* Wall gap: centre R - r; surface R - r - h(n) with h = a1 when the long axis is radial and
+ * h = a3 when it is axial (support function of an ellipsoid, CASES §E interception). */
+static void test_wall_gap(void **state)
+{
+    const ipe_body b = make_body(problem_pipe_params(0.05));
+    ipe_scene sc;
+    const double g[3] = {0, -G_ACC, 0}, R = 2.1e-3;
+    double q[4], x[3] = {0.0, -1.0e-3, 0.0};
+    (void)state;
+    ipe_scene_poiseuille(&sc, AIR_RHO, AIR_MU, g, 2.0 * R, 0.485);
+    ipe_quat_from_euler(-90.0 * DEG, 0.0, 0.0, q); /* long axis along -x2 */
+    CHECK_CLOSE(ipe_scene_wall_gap(&sc, &b, IPE_WALL_CENTRE, x, q), R - 1.0e-3, 1e-15);
+    CHECK_CLOSE(ipe_scene_wall_gap(&sc, &b, IPE_WALL_SURFACE, x, q), R - 1.0e-3 - b.a[0],
+                1e-15);
+    ipe_quat_from_euler(0.0, 0.0, 0.0, q); /* long axis along x1 */
+    x[1] = 0.6e-3, x[2] = -0.8e-3;        /* r = 1 mm, off the x1-x2 plane */
+    CHECK_CLOSE(ipe_scene_wall_gap(&sc, &b, IPE_WALL_SURFACE, x, q), R - 1.0e-3 - b.a[2],
+                1e-15);
+    assert_true(isinf(ipe_scene_wall_gap(&sc, &b, IPE_WALL_NONE, x, q)));
+}
+
+/* Initial states: rest, fluid velocity u(x_G), inertia-free velocities (MODEL §5). */
+static void test_initial_state(void **state)
+{
+    const ipe_body b = make_body(problem_pipe_params(0.05));
+    ipe_scene sc;
+    ipe_init in;
+    ipe_state s;
+    ipe_fluid f;
+    double v[3], w[3], qe[4];
+    const double g[3] = {0, -G_ACC, 0};
+    (void)state;
+    ipe_scene_poiseuille(&sc, AIR_RHO, AIR_MU, g, 4.2e-3, 0.485);
+    ipe_init_default(&in);
+    in.x[1] = -1.65e-3;
+    in.euler[0] = -90.0 * DEG;
+    in.euler[1] = 30.0 * DEG;
+    in.euler[2] = 10.0 * DEG;
+    in.v_mode = IPE_INIT_FLUID;
+    in.w_mode = IPE_INIT_FLUID;
+    assert_int_equal(ipe_scene_initial_state(&sc, &b, &in, &s, NULL, 0), IPE_SUCCESS);
+    ipe_scene_sample(&sc, in.x, 0.0, &f);
+    ipe_dynamics_inertia_free(&b, &f, s.x, s.q, v, w);
+    ipe_quat_from_euler(in.euler[0], in.euler[1], in.euler[2], qe);
+    for (int i = 0; i < 3; ++i)
+    {
+        CHECK_CLOSE(s.v[i], f.u[i], 0.0);
+        CHECK_CLOSE(s.w[i], w[i], 0.0);
+        CHECK_CLOSE(s.x[i], in.x[i], 0.0);
+    }
+    for (int i = 0; i < 4; ++i)
+        CHECK_CLOSE(s.q[i], qe[i], 0.0);
+    in.v_mode = IPE_INIT_INERTIA_FREE;
+    ipe_scene_initial_state(&sc, &b, &in, &s, NULL, 0);
+    for (int i = 0; i < 3; ++i)
+        CHECK_CLOSE(s.v[i], v[i], 0.0);
+    in.v_mode = IPE_INIT_GIVEN;
+    in.v[2] = 0.25;
+    in.w_mode = IPE_INIT_REST;
+    ipe_scene_initial_state(&sc, &b, &in, &s, NULL, 0);
+    assert_true(s.v[0] == 0.0 && s.v[2] == 0.25 && s.w[0] == 0.0 && s.w[2] == 0.0);
+}
+
+/* Output records arrive at exactly k dt_out, start and end included, in order. */
+typedef struct
+{
+    int n, n_out, bad_order, bad_time;
+    double last_t, dt;
+} out_log;
+
+static int log_out(void *user, const ipe_record *r)
+{
+    out_log *l = (out_log *)user;
+    if (r->t < l->last_t)
+        l->bad_order++;
+    l->last_t = r->t;
+    if (r->event & IPE_EVENT_OUTPUT)
+    {
+        const double k = floor(r->t / l->dt + 0.5);
+        if (fabs(r->t - k * l->dt) > 1e-15 * (1.0 + r->t))
+            l->bad_time++;
+        l->n_out++;
+    }
+    l->n++;
+    return 0;
+}
+
+static void test_output_times(void **state)
+{
+    const ipe_body b = make_body(problem_settling_params(1.25));
+    ipe_scene sc;
+    ipe_control c;
+    ipe_run_opts o;
+    ipe_run_result res;
+    ipe_init in;
+    ipe_state s;
+    out_log l = {0, 0, 0, 0, 0.0, 0.0};
+    const double g[3] = {0, -G_ACC, 0};
+    (void)state;
+    ipe_scene_still(&sc, AIR_RHO, AIR_MU, g);
+    ipe_control_default(&c, &b);
+    ipe_init_default(&in);
+    in.euler[0] = -45.0 * DEG;
+    ipe_scene_initial_state(&sc, &b, &in, &s, NULL, 0);
+    ipe_run_opts_default(&o, 1.0);
+    o.dt_out = 0.1;
+    l.dt = 0.1;
+    o.out = log_out;
+    o.user = &l;
+    assert_int_equal(ipe_scene_run(&sc, &b, &c, &s, &o, &res, NULL, 0), IPE_SUCCESS);
+    assert_int_equal(res.stop, IPE_STOP_END);
+    assert_int_equal(l.n_out, 10);
+    assert_int_equal(l.bad_time, 0);
+    assert_int_equal(l.bad_order, 0);
+    CHECK_CLOSE(res.t, 1.0, 0.0);
+    assert_true(res.cnt.steps >= 10);
+}
+
+/* CASES §A4: still air, inertia-free, inclusion on the long axis: the heavy end turns down
+ * as tan(theta/2) = tan(theta0/2) exp(-t/tau_g), tau_g = C_perp (1 + lambda^2)/(m g l), and
+ * the particle ends settling heavy end first at (m - rho_f V) g / (pi mu a3 K11). */
+typedef struct
+{
+    double tan0, tau, maxerr;
+} align_log;
+
+static int log_align(void *user, const ipe_record *r)
+{
+    align_log *l = (align_log *)user;
+    const double pred = l->tan0 * exp(-r->t / l->tau);
+    const double got = tan(0.5 * r->angle_g);
+    const double e = fabs(got - pred) / l->tan0;
+    if (e > l->maxerr)
+        l->maxerr = e;
+    return 0;
+}
+
+static void test_alignment_law(void **state)
+{
+    const ipe_params p = problem_settling_params(1.25);
+    const ipe_body b = make_body(p);
+    ipe_scene sc;
+    ipe_control c;
+    ipe_run_opts o;
+    ipe_run_result res;
+    ipe_init in;
+    ipe_state s;
+    double m, ell, tau_g, theta0 = 135.0 * DEG, vs, a3 = b.a[2];
+    align_log l;
+    const double g[3] = {0, -G_ACC, 0};
+    (void)state;
+    model_mass(&p, &m, &ell);
+    tau_g = model_Cperp(p.lambda, a3, AIR_MU) * (1.0 + p.lambda * p.lambda) / (m * G_ACC * ell);
+    ipe_scene_still(&sc, AIR_RHO, AIR_MU, g);
+    ipe_control_default(&c, &b);
+    c.model = IPE_MODEL_INERTIA_FREE;
+    c.step = ipe_step_dopri5;
+    c.rtol = 1e-10;
+    c.atol_th = 1e-12;
+    c.atol_x = 1e-12 * a3;
+    ipe_init_default(&in);
+    in.euler[0] = 45.0 * DEG; /* heavy end up and to +x1: 135 deg from g */
+    ipe_scene_initial_state(&sc, &b, &in, &s, NULL, 0);
+    ipe_run_opts_default(&o, 12.0 * tau_g);
+    o.dt_out = 0.05 * tau_g;
+    o.align_angle = 0.0;
+    l.tan0 = tan(0.5 * theta0);
+    l.tau = tau_g;
+    l.maxerr = 0.0;
+    o.out = log_align;
+    o.user = &l;
+    assert_int_equal(ipe_scene_run(&sc, &b, &c, &s, &o, &res, NULL, 0), IPE_SUCCESS);
+    if (!(l.maxerr < 1e-7))
+        fail_msg("alignment law: max |tan(theta/2) - law| / tan(theta0/2) = %g", l.maxerr);
+    /* final: heavy end down, settling along the long axis with K11 */
+    vs = (m - AIR_RHO * b.V) * G_ACC / (M_PI * AIR_MU * a3 * model_K11(p.lambda));
+    CHECK_CLOSE(res.s.v[1], -vs, 1e-5 * vs);
+    CHECK_CLOSE(res.s.v[0], 0.0, 1e-5 * vs);
+    assert_true(ipe_scene_angle_to_gravity(&b, res.s.q, g) < 1e-4);
+}
+
+/* CASES §A5: shear u = (gd x2, 0, 0), g along -x2, inertia-free: a steady tilted orientation
+ * exists only for gd <= gd_c = m g l / C_perp. Below: steady, at the root c of
+ * gd (lambda^2 (1 - c^2) + c^2) = gd_c c with c = -cos(heavy end, x1); above: tumbling. */
+static void run_shear_if(const ipe_body *b, double gd, double t_end, ipe_run_result *res)
+{
+    ipe_scene sc;
+    ipe_control c;
+    ipe_run_opts o;
+    ipe_init in;
+    ipe_state s;
+    const double g[3] = {0, -G_ACC, 0};
+    ipe_scene_shear(&sc, AIR_RHO, AIR_MU, g, gd);
+    ipe_control_default(&c, b);
+    c.model = IPE_MODEL_INERTIA_FREE;
+    c.step = ipe_step_dopri5;
+    c.rtol = 1e-9;
+    c.atol_th = 1e-10;
+    c.atol_x = 1e-9 * b->a[2];
+    ipe_init_default(&in);
+    in.euler[0] = 90.0 * DEG;
+    ipe_scene_initial_state(&sc, b, &in, &s, NULL, 0);
+    ipe_run_opts_default(&o, t_end);
+    assert_int_equal(ipe_scene_run(&sc, b, &c, &s, &o, res, NULL, 0), IPE_SUCCESS);
+}
+
+static int norm3_w_small(const ipe_run_result *r)
+{
+    return sqrt(r->s.w[0] * r->s.w[0] + r->s.w[1] * r->s.w[1] + r->s.w[2] * r->s.w[2]) < 1e-3;
+}
+
+static void test_critical_shear(void **state)
+{
+    ipe_params p = problem_shear_params(0.1);
+    const ipe_body b = make_body(p);
+    ipe_run_result res;
+    const double l = p.lambda, l2 = l * l;
+    double gdc, c_exp, e1[3], rC;
+    (void)state;
+    /* m g l = dm_s g r_s with dm_s = mhat m_e (mass ratio, rho_e given) */
+    {
+        const double a3 = p.d_eq / (2.0 * cbrt(l));
+        const double me = p.rho_e * 4.0 / 3.0 * M_PI * l * a3 * a3 * a3;
+        gdc = p.mass_ratio * me * G_ACC * p.r_s_b[0] / model_Cperp(l, a3, AIR_MU);
+    }
+    /* below: steady at the smaller root of (gd(1 - l2)) c^2 - gdc c + gd l2 = 0 in (0, 1] */
+    {
+        const double gd = 0.9 * gdc, A = gd * (1.0 - l2), B = -gdc, C = gd * l2;
+        const double disc = sqrt(B * B - 4.0 * A * C);
+        double r1 = (-B + disc) / (2.0 * A), r2 = (-B - disc) / (2.0 * A);
+        c_exp = (r1 > 0.0 && r1 <= 1.0) ? r1 : r2;
+        run_shear_if(&b, gd, 400.0 / gd, &res);
+        ipe_quat_axis1(res.s.q, e1);
+        rC = b.rC_b[0] > 0.0 ? 1.0 : -1.0;
+        CHECK_CLOSE(-rC * e1[0], c_exp, 1e-6);
+        assert_true(norm3_w_small(&res));
+        if (res.n_flips > 1)
+            fail_msg("gd = 0.9 gd_c: %d flips, expected a steady orientation", res.n_flips);
+    }
+    /* above: keeps tumbling */
+    run_shear_if(&b, 1.1 * gdc, 1000.0 / gdc, &res);
+    if (res.n_flips < 3 || res.t_flip[res.n_flips - 1] < 0.5 * res.t)
+        fail_msg("gd = 1.1 gd_c: %d flips, expected tumbling to the end", res.n_flips);
+}
+
+/* CASES §A3: homogeneous spheroid in simple shear, inertia-free: Jeffery period
+ * T = 2 pi (lambda + 1/lambda)/|gd| = 0.1735232 s for lambda 20, gd 726 1/s; with inertia
+ * (coupled model) the same to within Stk effects. t_rot is the time between flips k, k+2. */
+static double jeffery_run(ipe_model model, double rtol, ipe_run_result *res)
+{
+    const ipe_body b = make_body(problem_shear_params(0.0));
+    ipe_scene sc;
+    ipe_control c;
+    ipe_run_opts o;
+    ipe_init in;
+    ipe_state s;
+    const double g0[3] = {0, 0, 0};
+    ipe_scene_shear(&sc, AIR_RHO, AIR_MU, g0, 726.0);
+    ipe_control_default(&c, &b);
+    c.model = model;
+    c.step = model == IPE_MODEL_INERTIA_FREE ? ipe_step_dopri5 : ipe_step_etd2;
+    c.rtol = rtol;
+    c.atol_th = rtol;
+    c.atol_x = rtol * b.a[2];
+    ipe_init_default(&in);
+    in.euler[0] = 90.0 * DEG;
+    in.v_mode = IPE_INIT_FLUID;
+    in.w_mode = IPE_INIT_FLUID;
+    ipe_scene_initial_state(&sc, &b, &in, &s, NULL, 0);
+    ipe_run_opts_default(&o, 0.6);
+    o.t_tol = 1e-12;
+    assert_int_equal(ipe_scene_run(&sc, &b, &c, &s, &o, res, NULL, 0), IPE_SUCCESS);
+    return b.rho_p * b.d_eq * b.d_eq / (18.0 * AIR_MU) * 726.0; /* Stk = tau_p gd */
+}
+
+static void test_jeffery_period(void **state)
+{
+    ipe_run_result res;
+    const double T = 2.0 * M_PI * (20.0 + 1.0 / 20.0) / 726.0;
+    double stk;
+    (void)state;
+    CHECK_CLOSE(T, 0.1735232, 5e-8);
+    jeffery_run(IPE_MODEL_INERTIA_FREE, 1e-10, &res);
+    assert_true(res.n_flips >= 6);
+    CHECK_CLOSE(res.t_rot, T, 1e-9);
+    CHECK_CLOSE(res.t_flip[3] - res.t_flip[2], 0.5 * T, 1e-9); /* half-turns are equal */
+    stk = jeffery_run(IPE_MODEL_COUPLED, 1e-6, &res);
+    assert_true(res.n_flips >= 6);
+    if (!(fabs(res.t_rot - T) <= stk * T))
+        fail_msg("coupled: T = %.9g, Jeffery %.9g, Stk %.3g", res.t_rot, T, stk);
+}
+
+/* Wall contact in the pipe is located to the time tolerance: the gap of the final state is
+ * zero to within the distance covered in t_tol. */
+static void test_wall_contact_location(void **state)
+{
+    const ipe_body b = make_body(problem_pipe_params(0.1));
+    ipe_scene sc;
+    ipe_control c;
+    ipe_run_opts o;
+    ipe_run_result res;
+    ipe_init in;
+    ipe_state s;
+    const double g[3] = {0, -G_ACC, 0};
+    (void)state;
+    ipe_scene_poiseuille(&sc, AIR_RHO, AIR_MU, g, 4.2e-3, 0.485);
+    ipe_control_default(&c, &b);
+    ipe_init_default(&in);
+    in.x[1] = -2.05e-3;
+    in.euler[0] = -90.0 * DEG;
+    in.v_mode = IPE_INIT_FLUID;
+    ipe_scene_initial_state(&sc, &b, &in, &s, NULL, 0);
+    for (int mode = IPE_WALL_CENTRE; mode <= IPE_WALL_SURFACE; ++mode)
+    {
+        ipe_run_opts_default(&o, 5.0);
+        o.wall = (ipe_wall_mode)mode;
+        o.t_tol = 1e-9;
+        assert_int_equal(ipe_scene_run(&sc, &b, &c, &s, &o, &res, NULL, 0), IPE_SUCCESS);
+        assert_int_equal(res.stop, IPE_STOP_WALL);
+        assert_int_equal(res.wall, 1);
+        CHECK_CLOSE(res.t, res.t_wall, 0.0);
+        {
+            const double gap = ipe_scene_wall_gap(&sc, &b, o.wall, res.s.x, res.s.q);
+            assert_true(gap <= 0.0);
+            CHECK_CLOSE(gap, 0.0, 1e-9 * 1e-3); /* settling ~ 1e-3 m/s x t_tol */
+        }
+    }
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_poiseuille_sampling),
+        cmocka_unit_test(test_linear_still_vacuum_sampling),
+        cmocka_unit_test(test_errors),
+        cmocka_unit_test(test_wall_gap),
+        cmocka_unit_test(test_initial_state),
+        cmocka_unit_test(test_output_times),
+        cmocka_unit_test(test_alignment_law),
+        cmocka_unit_test(test_critical_shear),
+        cmocka_unit_test(test_jeffery_period),
+        cmocka_unit_test(test_wall_contact_location),
+    };
+    return cmocka_run_group_tests_name("scene", tests, NULL, NULL);
+}
