@@ -257,7 +257,7 @@ int ipe_body_init(ipe_body *b, const ipe_params *p, char *msg, size_t msglen)
             const double d = i == j ? 1.0 : 0.0;
             /* J_G = J_e + 2/5 dm r_s^2 I + dm (|r|^2 I - r r^T); J_C by Steiner (Eq. 20). */
             const double JG = d * (Je[i] + 0.4 * dm_s * r_s * r_s + dm_s * rs2) -
-                              dm_s * rs[i] * rs[j];
+                              dm_s * (rs[i] * rs[j]); /* exactly symmetric */
             t.JG_b[3 * i + j] = JG;
             t.JC_b[3 * i + j] = JG - t.m * (d * rC2 - t.rC_b[i] * t.rC_b[j]);
         }
