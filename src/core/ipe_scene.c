@@ -428,6 +428,8 @@ static int advance(const run_ctx *r, double t, double tau, ipe_state *s, int loc
             return st;
         if (!(h_taken > 0.0))
             return IPE_ESTEP;
+        if (d.rejects > 0 && h > h_taken)
+            h = h_taken; /* see ipe_scene_run */
         done += h_taken;
         if (left - h_taken <= 1e-13 * tau)
             break;
@@ -648,6 +650,10 @@ int ipe_scene_run(const ipe_scene *sc, const ipe_body *b, const ipe_control *c,
         /* a step cut short by the output time or the cap should not shrink the next one */
         if (h_taken >= h_left * (1.0 - 1e-12) && h_in > h_left && h < h_in)
             h = h_in;
+        /* after rejections, restart from the step that passed: ipe_evolve_step may return
+         * the pre-rejection trial as the next step, which is then rejected again */
+        if (d.rejects > 0 && h > h_taken)
+            h = h_taken;
         if (t_next_out - (t + h_taken) <= 1e-12 * o->t_end)
         {
             t = t_next_out;
