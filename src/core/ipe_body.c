@@ -22,8 +22,7 @@
 /* Writes a message into msg (if any) and returns status. */
 static int report(char *msg, size_t msglen, int status, const char *fmt, ...)
 {
-    if (msg && msglen > 0)
-    {
+    if (msg && msglen > 0) {
         va_list ap;
         va_start(ap, fmt);
         vsnprintf(msg, msglen, fmt, ap);
@@ -44,22 +43,16 @@ static double eberly_root(double r0, double z0, double z1, double g)
     for (int i = 0; i < 1100; ++i) /* 1074 halvings exhaust a double's range */
     {
         s = 0.5 * (s0 + s1);
-        if (s == s0 || s == s1)
-        {
+        if (s == s0 || s == s1) {
             break;
         }
         const double t0 = n0 / (s + r0), t1 = z1 / (s + 1.0);
         const double gs = t0 * t0 + t1 * t1 - 1.0;
-        if (gs > 0.0)
-        {
+        if (gs > 0.0) {
             s0 = s;
-        }
-        else if (gs < 0.0)
-        {
+        } else if (gs < 0.0) {
             s1 = s;
-        }
-        else
-        {
+        } else {
             break;
         }
     }
@@ -73,14 +66,11 @@ static double eberly_root(double r0, double z0, double z1, double g)
 static double spheroid_distance(double e0, double e1, const double y[3])
 {
     const double y0 = fabs(y[0]), y1 = hypot(y[1], y[2]);
-    if (y1 > 0.0)
-    {
-        if (y0 > 0.0)
-        {
+    if (y1 > 0.0) {
+        if (y0 > 0.0) {
             const double z0 = y0 / e0, z1 = y1 / e1;
             const double g = z0 * z0 + z1 * z1 - 1.0;
-            if (g == 0.0)
-            {
+            if (g == 0.0) {
                 return 0.0;
             }
             const double r0 = (e0 / e1) * (e0 / e1);
@@ -91,8 +81,7 @@ static double spheroid_distance(double e0, double e1, const double y[3])
         return fabs(y1 - e1);
     }
     const double numer0 = e0 * y0, denom0 = (e0 - e1) * (e0 + e1);
-    if (numer0 < denom0)
-    {
+    if (numer0 < denom0) {
         const double xde0 = numer0 / denom0;
         const double x0 = e0 * xde0, x1 = e1 * sqrt(1.0 - xde0 * xde0);
         return hypot(x0 - y0, x1);
@@ -102,10 +91,8 @@ static double spheroid_distance(double e0, double e1, const double y[3])
 
 static int all_finite(const double *v, int n)
 {
-    for (int i = 0; i < n; ++i)
-    {
-        if (!isfinite(v[i]))
-        {
+    for (int i = 0; i < n; ++i) {
+        if (!isfinite(v[i])) {
             return 0;
         }
     }
@@ -115,36 +102,30 @@ static int all_finite(const double *v, int n)
 int ipe_body_init(ipe_body *b, const ipe_params *p, char *msg, size_t msglen)
 {
     const double lambda = p->lambda;
-    if (!isfinite(lambda) || lambda < 1.0)
-    {
-        return report(msg, msglen, IPE_EINVAL,
-                      "lambda = %g: aspect ratio must be finite and >= 1", lambda);
+    if (!isfinite(lambda) || lambda < 1.0) {
+        return report(msg, msglen, IPE_EINVAL, "lambda = %g: aspect ratio must be finite and >= 1",
+                      lambda);
     }
     const int has_deq = p->d_eq != 0.0, has_a3 = p->a3 != 0.0;
-    if (has_deq == has_a3)
-    {
+    if (has_deq == has_a3) {
         return report(msg, msglen, IPE_EINVAL,
-                      "d_eq = %g, a3 = %g: give exactly one of d_eq and a3 (the other 0)",
-                      p->d_eq, p->a3);
+                      "d_eq = %g, a3 = %g: give exactly one of d_eq and a3 (the other 0)", p->d_eq,
+                      p->a3);
     }
-    if (has_deq && (!isfinite(p->d_eq) || p->d_eq < 0.0))
-    {
+    if (has_deq && (!isfinite(p->d_eq) || p->d_eq < 0.0)) {
         return report(msg, msglen, IPE_EINVAL,
                       "d_eq = %g: volume-equivalent diameter must be finite and > 0", p->d_eq);
     }
-    if (has_a3 && (!isfinite(p->a3) || p->a3 < 0.0))
-    {
+    if (has_a3 && (!isfinite(p->a3) || p->a3 < 0.0)) {
         return report(msg, msglen, IPE_EINVAL, "a3 = %g: short semi-axis must be finite and > 0",
                       p->a3);
     }
-    if (!isfinite(p->rho_e) || !(p->rho_e > 0.0))
-    {
+    if (!isfinite(p->rho_e) || !(p->rho_e > 0.0)) {
         return report(msg, msglen, IPE_EINVAL, "rho_e = %g: density must be finite and > 0",
                       p->rho_e);
     }
     if (p->inclusion != IPE_INCLUSION_NONE && p->inclusion != IPE_INCLUSION_DENSITY_RATIO &&
-        p->inclusion != IPE_INCLUSION_MASS_RATIO && p->inclusion != IPE_INCLUSION_FIXED_MASS)
-    {
+        p->inclusion != IPE_INCLUSION_MASS_RATIO && p->inclusion != IPE_INCLUSION_FIXED_MASS) {
         return report(msg, msglen, IPE_EINVAL, "inclusion = %d: unknown inclusion mode",
                       (int)p->inclusion);
     }
@@ -164,23 +145,19 @@ int ipe_body_init(ipe_body *b, const ipe_params *p, char *msg, size_t msglen)
 
     double rho_m = p->rho_e; /* matrix density */
     double m_e = rho_m * t.V, dm_s = 0.0, rho_s = rho_m, r_s = 0.0;
-    if (p->inclusion != IPE_INCLUSION_NONE)
-    {
-        if (!isfinite(p->d_s) || !(p->d_s > 0.0))
-        {
+    if (p->inclusion != IPE_INCLUSION_NONE) {
+        if (!isfinite(p->d_s) || !(p->d_s > 0.0)) {
             return report(msg, msglen, IPE_EINVAL,
                           "d_s = %g: inclusion diameter must be finite and > 0", p->d_s);
         }
         const double *rs = p->r_s_b;
-        if (!all_finite(rs, 3))
-        {
+        if (!all_finite(rs, 3)) {
             return report(msg, msglen, IPE_EINVAL,
                           "r_s_b = (%g, %g, %g): inclusion centre must be finite", rs[0], rs[1],
                           rs[2]);
         }
         const double u0 = rs[0] / a1, u1 = rs[1] / a3, u2 = rs[2] / a3;
-        if (u0 * u0 + u1 * u1 + u2 * u2 > 1.0)
-        {
+        if (u0 * u0 + u1 * u1 + u2 * u2 > 1.0) {
             return report(msg, msglen, IPE_EINVAL,
                           "r_s_b = (%g, %g, %g): inclusion centre lies outside the ellipsoid "
                           "(a1 = %g, a3 = %g)",
@@ -188,11 +165,9 @@ int ipe_body_init(ipe_body *b, const ipe_params *p, char *msg, size_t msglen)
         }
         r_s = 0.5 * p->d_s;
         const double Vs = 4.0 / 3.0 * M_PI * r_s * r_s * r_s;
-        switch (p->inclusion)
-        {
+        switch (p->inclusion) {
             case IPE_INCLUSION_DENSITY_RATIO:
-                if (!isfinite(p->rho_ratio) || p->rho_ratio < 0.0)
-                {
+                if (!isfinite(p->rho_ratio) || p->rho_ratio < 0.0) {
                     return report(msg, msglen, IPE_EINVAL,
                                   "rho_ratio = %g: density ratio must be finite and >= 0",
                                   p->rho_ratio);
@@ -202,22 +177,19 @@ int ipe_body_init(ipe_body *b, const ipe_params *p, char *msg, size_t msglen)
                 break;
             case IPE_INCLUSION_MASS_RATIO:
             case IPE_INCLUSION_FIXED_MASS:
-                if (!isfinite(p->mass_ratio) || !(p->mass_ratio > -1.0))
-                {
+                if (!isfinite(p->mass_ratio) || !(p->mass_ratio > -1.0)) {
                     return report(msg, msglen, IPE_EINVAL,
                                   "mass_ratio = %g: mass ratio must be finite and > -1",
                                   p->mass_ratio);
                 }
-                if (p->inclusion == IPE_INCLUSION_FIXED_MASS)
-                {
+                if (p->inclusion == IPE_INCLUSION_FIXED_MASS) {
                     /* Sec. 4.4: total mass that of the homogeneous particle, m = rho_e V. */
                     m_e = p->rho_e * t.V / (1.0 + p->mass_ratio);
                     rho_m = m_e / t.V;
                 }
                 dm_s = p->mass_ratio * m_e;
                 rho_s = rho_m + dm_s / Vs;
-                if (rho_s < 0.0)
-                {
+                if (rho_s < 0.0) {
                     return report(msg, msglen, IPE_EINVAL,
                                   "mass_ratio = %g: the inclusion density would be %g kg/m^3 < 0",
                                   p->mass_ratio, rho_s);
@@ -233,8 +205,7 @@ int ipe_body_init(ipe_body *b, const ipe_params *p, char *msg, size_t msglen)
     t.m_e = m_e;
     t.dm_s = dm_s;
     t.m = m_e + dm_s;
-    if (!(t.m > 0.0))
-    {
+    if (!(t.m > 0.0)) {
         return report(msg, msglen, IPE_EINVAL, "total mass m = %g kg must be > 0", t.m);
     }
     t.rho_p = t.m / t.V;
@@ -243,17 +214,14 @@ int ipe_body_init(ipe_body *b, const ipe_params *p, char *msg, size_t msglen)
     static const double zero3[3] = {0.0, 0.0, 0.0};
     const double *rs = p->inclusion != IPE_INCLUSION_NONE ? p->r_s_b : zero3;
     const double rs2 = ipe_dot3(rs, rs);
-    for (int i = 0; i < 3; ++i)
-    {
+    for (int i = 0; i < 3; ++i) {
         t.rC_b[i] = dm_s * rs[i] / t.m;
     }
     const double Je[3] = {m_e / 5.0 * 2.0 * a3 * a3, m_e / 5.0 * a3 * a3 * (1.0 + lambda * lambda),
                           m_e / 5.0 * a3 * a3 * (1.0 + lambda * lambda)};
     const double rC2 = ipe_dot3(t.rC_b, t.rC_b);
-    for (int i = 0; i < 3; ++i)
-    {
-        for (int j = 0; j < 3; ++j)
-        {
+    for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j) {
             const double d = i == j ? 1.0 : 0.0;
             /* J_G = J_e + 2/5 dm r_s^2 I + dm (|r|^2 I - r r^T); J_C by Steiner (Eq. 20). */
             const double JG = d * (Je[i] + 0.4 * dm_s * r_s * r_s + dm_s * rs2) -
@@ -265,8 +233,7 @@ int ipe_body_init(ipe_body *b, const ipe_params *p, char *msg, size_t msglen)
 
     ipe_resistance_translation(lambda, &t.K[0], &t.K[1]);
     t.K[2] = t.K[1];
-    for (int i = 0; i < 3; ++i)
-    {
+    for (int i = 0; i < 3; ++i) {
         t.Dt_b[i] = M_PI * a3 * t.K[i];
     }
     ipe_resistance_rotation(lambda, a3, t.cr_b, &t.cs_b);
@@ -274,12 +241,10 @@ int ipe_body_init(ipe_body *b, const ipe_params *p, char *msg, size_t msglen)
     /* Eq. 29-31 in body axes: [m I, -m [rC]x; m [rC]x, J_G], [a]x b = a x b. */
     const double *c = t.rC_b;
     const double X[9] = {0.0, -c[2], c[1], c[2], 0.0, -c[0], -c[1], c[0], 0.0}; /* [rC]x */
-    for (int i = 0; i < 3; ++i)
-    {
+    for (int i = 0; i < 3; ++i) {
         t.M_b[6 * i + i] = t.m;
         t.Md_b[6 * i + i] = t.m;
-        for (int j = 0; j < 3; ++j)
-        {
+        for (int j = 0; j < 3; ++j) {
             t.M_b[6 * i + 3 + j] = -t.m * X[3 * i + j];
             t.M_b[6 * (3 + i) + j] = t.m * X[3 * i + j];
             t.M_b[6 * (3 + i) + 3 + j] = t.JG_b[3 * i + j];
@@ -288,9 +253,7 @@ int ipe_body_init(ipe_body *b, const ipe_params *p, char *msg, size_t msglen)
     }
 
     if (!isfinite(t.V) || !isfinite(t.m) || !all_finite(t.JG_b, 9) || !all_finite(t.JC_b, 9) ||
-        !all_finite(t.Dt_b, 3) || !all_finite(t.cr_b, 3) || !isfinite(t.cs_b) ||
-        !(t.V > 0.0))
-    {
+        !all_finite(t.Dt_b, 3) || !all_finite(t.cr_b, 3) || !isfinite(t.cs_b) || !(t.V > 0.0)) {
         return report(msg, msglen, IPE_ENONFINITE,
                       "a3 = %g m, rho_e = %g: the mass properties over- or underflow", a3,
                       p->rho_e);
@@ -298,25 +261,21 @@ int ipe_body_init(ipe_body *b, const ipe_params *p, char *msg, size_t msglen)
 
     const double D[6] = {t.Dt_b[0], t.Dt_b[1], t.Dt_b[2], t.cr_b[0], t.cr_b[1], t.cr_b[2]};
     int status = ipe_modes_init(&t.modes, t.M_b, D);
-    if (status >= 0)
-    {
+    if (status >= 0) {
         status = ipe_modes_init(&t.modes_d, t.Md_b, D);
     }
-    if (status < 0)
-    {
+    if (status < 0) {
         return report(msg, msglen, status,
                       "dm_s = %g kg: the mass matrix is not positive definite or its drag "
                       "modes failed (%s)",
                       dm_s, ipe_status_name(status));
     }
 
-    if (p->inclusion != IPE_INCLUSION_NONE)
-    {
+    if (p->inclusion != IPE_INCLUSION_NONE) {
         /* The sphere pokes out iff its centre is closer than r_s to the surface. */
         const double dist = spheroid_distance(a1, a3, p->r_s_b);
         t.protrudes = dist < r_s;
-        if (t.protrudes)
-        {
+        if (t.protrudes) {
             *b = t;
             return report(msg, msglen, IPE_WPROTRUDES,
                           "d_s = %g: the inclusion sphere (radius %g m) pokes out of the "
@@ -325,15 +284,13 @@ int ipe_body_init(ipe_body *b, const ipe_params *p, char *msg, size_t msglen)
         }
     }
     *b = t;
-    if (msg && msglen > 0)
-    {
+    if (msg && msglen > 0) {
         msg[0] = '\0';
     }
     return IPE_SUCCESS;
 }
 
-double ipe_body_support(const ipe_body *b, const double q[4], const double n[3],
-                        double contact[3])
+double ipe_body_support(const ipe_body *b, const double q[4], const double n[3], double contact[3])
 {
     double R[9], nb[3];
     ipe_quat_to_matrix(q, R);
@@ -341,8 +298,7 @@ double ipe_body_support(const ipe_body *b, const double q[4], const double n[3],
     const double p0 = b->a[0] * b->a[0] * nb[0], p1 = b->a[1] * b->a[1] * nb[1],
                  p2 = b->a[2] * b->a[2] * nb[2];
     const double h = sqrt(p0 * nb[0] + p1 * nb[1] + p2 * nb[2]);
-    if (contact)
-    {
+    if (contact) {
         /* The surface point whose normal is n: x_b = diag(a^2) n_b / h. */
         const double xb[3] = {p0 / h, p1 / h, p2 / h};
         ipe_mtv3(R, xb, contact);

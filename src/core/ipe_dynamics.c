@@ -28,16 +28,13 @@ const char *ipe_model_name(ipe_model model)
 
 int ipe_model_from_name(const char *name, ipe_model *model, char *msg, size_t msglen)
 {
-    for (int i = 0; name && i < IPE_N_MODELS; ++i)
-    {
-        if (strcmp(name, model_names[i]) == 0)
-        {
+    for (int i = 0; name && i < IPE_N_MODELS; ++i) {
+        if (strcmp(name, model_names[i]) == 0) {
             *model = (ipe_model)i;
             return IPE_SUCCESS;
         }
     }
-    if (msg && msglen > 0)
-    {
+    if (msg && msglen > 0) {
         snprintf(msg, msglen, "model '%s' is unknown; valid models: %s, %s, %s, %s",
                  name ? name : "(null)", model_names[0], model_names[1], model_names[2],
                  model_names[3]);
@@ -47,8 +44,7 @@ int ipe_model_from_name(const char *name, ipe_model *model, char *msg, size_t ms
 
 const double *ipe_dynamics_mass_matrix_b(const ipe_body *b, ipe_model model)
 {
-    switch (model)
-    {
+    switch (model) {
         case IPE_MODEL_COUPLED:
         case IPE_MODEL_BARYCENTRE: /* the same motion as the coupled model */
             return b->M_b;
@@ -78,27 +74,24 @@ static void euler_rhs(const double J[9], const double w_b[3], const double T_b[3
     double Jw[3], g[3];
     ipe_mv3(J, w_b, Jw);
     ipe_cross3(w_b, Jw, g);
-    for (int i = 0; i < 3; ++i)
-    {
+    for (int i = 0; i < 3; ++i) {
         r[i] = T_b[i] - g[i];
     }
 }
 
 static int finite6(const double a[3], const double b[3])
 {
-    return isfinite(a[0]) && isfinite(a[1]) && isfinite(a[2]) && isfinite(b[0]) &&
-           isfinite(b[1]) && isfinite(b[2]);
+    return isfinite(a[0]) && isfinite(a[1]) && isfinite(a[2]) && isfinite(b[0]) && isfinite(b[1]) &&
+           isfinite(b[2]);
 }
 
 int ipe_dynamics_rhs(const ipe_body *b, ipe_model model, const ipe_fluid *f, const ipe_state *s,
                      double dvdt[3], double dwdt[3])
 {
-    if (model == IPE_MODEL_INERTIA_FREE)
-    {
+    if (model == IPE_MODEL_INERTIA_FREE) {
         return IPE_EMODEL;
     }
-    if ((int)model < 0 || (int)model >= IPE_N_MODELS)
-    {
+    if ((int)model < 0 || (int)model >= IPE_N_MODELS) {
         return IPE_EINVAL;
     }
     double R[9], w_b[3];
@@ -107,53 +100,51 @@ int ipe_dynamics_rhs(const ipe_body *b, ipe_model model, const ipe_fluid *f, con
     ipe_force_loads(b, f, s, R, &ld);
     ipe_mv3(R, s->w, w_b);
     double F[3];
-    for (int i = 0; i < 3; ++i)
-    {
+    for (int i = 0; i < 3; ++i) {
         F[i] = ld.drag[i] + ld.gravity[i] + ld.buoyancy[i];
     }
 
     double a[3], dw[3];
-    if (model == IPE_MODEL_COUPLED)
-    {
+    if (model == IPE_MODEL_COUPLED) {
         /* Eq. 29-31 in body axes: M_b [R a_G; R dw/dt] =
-         * [R F - m w_b x (w_b x rC_b); R T_G - w_b x (J_G w_b)], T_G = T_jeffery + rC x m g. */
-        double T[3], y[6], Lc[36], wr[3], wwr[3];
-        for (int i = 0; i < 3; ++i)
-        {
-            T[i] = ld.jeffery[i] + ld.T_grav_G[i];
+         * [R F - m w_b x (w_b x rC_b); R T_G - w_b x (J_G w_b)], T_G = T_jeffery + rC x m g.
+         * Gravity acts at C, so its columns [m g_b; rC_b x m g_b] are exactly M_b [g_b; 0]: it is
+         * taken out of the solve and g added to a_G afterwards, which keeps a body at rest in
+         * vacuum exactly free of angular acceleration (CASES A2) instead of to rounding. */
+        double T[3], y[6], Lc[36], wr[3], wwr[3], Fng[3];
+        for (int i = 0; i < 3; ++i) {
+            T[i] = ld.jeffery[i];
+            Fng[i] = ld.drag[i] + ld.buoyancy[i];
         }
-        ipe_mv3(R, F, y);
+        ipe_mv3(R, Fng, y);
         ipe_cross3(w_b, b->rC_b, wr);
         ipe_cross3(w_b, wr, wwr);
-        for (int i = 0; i < 3; ++i)
-        {
+        for (int i = 0; i < 3; ++i) {
             y[i] -= b->m * wwr[i];
         }
         double T_b[3];
         ipe_mv3(R, T, T_b);
         euler_rhs(b->JG_b, w_b, T_b, y + 3);
-        if (ipe_chol(6, b->M_b, Lc) != 0)
-        {
+        if (ipe_chol(6, b->M_b, Lc) != 0) {
             return IPE_EINVAL; /* not a body from ipe_body_init */
         }
         ipe_chol_solve(6, Lc, y);
         ipe_mtv3(R, y, a);
         ipe_mtv3(R, y + 3, dw);
-    }
-    else if (model == IPE_MODEL_BARYCENTRE)
-    {
+        for (int i = 0; i < 3; ++i) {
+            a[i] += f->g[i];
+        }
+    } else if (model == IPE_MODEL_BARYCENTRE) {
         /* Eq. 26-28: m a_C = F; J_C dw/dt + w x J_C w = T_C with
          * T_C = T_jeffery + (-rC) x (F_b + F_d) (gravity acts at C); then
          * a_G = a_C - dw/dt x rC - w x (w x rC), from x_G = x_C - rC. */
         double rC[3], Fbd[3], TC[3], TC_b[3], r[3], dw_b[3];
         ipe_mtv3(R, b->rC_b, rC);
-        for (int i = 0; i < 3; ++i)
-        {
+        for (int i = 0; i < 3; ++i) {
             Fbd[i] = ld.buoyancy[i] + ld.drag[i];
         }
         ipe_cross3(Fbd, rC, TC); /* (-rC) x F = F x rC */
-        for (int i = 0; i < 3; ++i)
-        {
+        for (int i = 0; i < 3; ++i) {
             TC[i] += ld.jeffery[i];
         }
         ipe_mv3(R, TC, TC_b);
@@ -164,17 +155,13 @@ int ipe_dynamics_rhs(const ipe_body *b, ipe_model model, const ipe_fluid *f, con
         ipe_cross3(dw, rC, dwr);
         ipe_cross3(s->w, rC, wr);
         ipe_cross3(s->w, wr, wwr);
-        for (int i = 0; i < 3; ++i)
-        {
+        for (int i = 0; i < 3; ++i) {
             a[i] = F[i] / b->m - dwr[i] - wwr[i];
         }
-    }
-    else
-    {
+    } else {
         /* Decoupled (Cui et al.): m a_G = F, J_G dw/dt + w x J_G w = T_G. */
         double T[3], T_b[3], r[3], dw_b[3];
-        for (int i = 0; i < 3; ++i)
-        {
+        for (int i = 0; i < 3; ++i) {
             T[i] = ld.jeffery[i] + ld.T_grav_G[i];
             a[i] = F[i] / b->m;
         }
@@ -183,8 +170,7 @@ int ipe_dynamics_rhs(const ipe_body *b, ipe_model model, const ipe_fluid *f, con
         sym3_solve(b->JG_b, r, dw_b);
         ipe_mtv3(R, dw_b, dw);
     }
-    if (!finite6(a, dw))
-    {
+    if (!finite6(a, dw)) {
         return IPE_ENONFINITE;
     }
     memcpy(dvdt, a, sizeof a);
@@ -195,8 +181,7 @@ int ipe_dynamics_rhs(const ipe_body *b, ipe_model model, const ipe_fluid *f, con
 int ipe_dynamics_inertia_free(const ipe_body *b, const ipe_fluid *f, const double x[3],
                               const double q[4], double v[3], double w[3])
 {
-    if (!(f->mu > 0.0))
-    {
+    if (!(f->mu > 0.0)) {
         return IPE_EINVAL;
     }
     /* With v = u(x) and w = 0 the loads give the drag-free part of every balance: the drag is
@@ -214,8 +199,7 @@ int ipe_dynamics_inertia_free(const ipe_body *b, const ipe_fluid *f, const doubl
     ipe_quat_to_matrix(q, R);
     ipe_force_loads(b, f, &s, R, &ld);
     double Fg[3], T[3], Fg_b[3], T_b[3];
-    for (int i = 0; i < 3; ++i)
-    {
+    for (int i = 0; i < 3; ++i) {
         Fg[i] = ld.gravity[i] + ld.buoyancy[i];
         T[i] = ld.jeffery[i] + ld.T_grav_G[i];
     }
@@ -223,19 +207,16 @@ int ipe_dynamics_inertia_free(const ipe_body *b, const ipe_fluid *f, const doubl
     ipe_mv3(R, T, T_b);
     const double imu = 1.0 / f->mu;
     double dv_b[3], w_b[3], vo[3], wo[3];
-    for (int i = 0; i < 3; ++i)
-    {
+    for (int i = 0; i < 3; ++i) {
         dv_b[i] = imu * Fg_b[i] / b->Dt_b[i];
         w_b[i] = imu * T_b[i] / b->cr_b[i];
     }
     ipe_mtv3(R, dv_b, vo);
     ipe_mtv3(R, w_b, wo);
-    for (int i = 0; i < 3; ++i)
-    {
+    for (int i = 0; i < 3; ++i) {
         vo[i] += u[i];
     }
-    if (!finite6(vo, wo))
-    {
+    if (!finite6(vo, wo)) {
         return IPE_ENONFINITE;
     }
     memcpy(v, vo, sizeof vo);
@@ -243,20 +224,18 @@ int ipe_dynamics_inertia_free(const ipe_body *b, const ipe_fluid *f, const doubl
     return IPE_SUCCESS;
 }
 
-void ipe_dynamics_invariants(const ipe_body *b, const ipe_state *s, double *energy,
-                             double L_C[3])
+void ipe_dynamics_invariants(const ipe_body *b, const ipe_state *s, double *energy, double L_C[3])
 {
-    double R[9], w_b[3], Jw_b[3], vC[3];
+    double R[9], w_b[3], Jw_b[3];
     ipe_quat_to_matrix(s->q, R);
     ipe_mv3(R, s->w, w_b);
     ipe_mv3(b->JC_b, w_b, Jw_b);
-    if (energy)
-    {
+    if (energy) {
+        double vC[3];
         ipe_state_barycentre(b, s, NULL, vC);
         *energy = 0.5 * b->m * ipe_dot3(vC, vC) + 0.5 * ipe_dot3(w_b, Jw_b);
     }
-    if (L_C)
-    {
+    if (L_C) {
         ipe_mtv3(R, Jw_b, L_C); /* H_C = J_C w, rotated back to the lab frame */
     }
 }

@@ -53,7 +53,8 @@ int ipe_dynamics_rhs(const ipe_body *b, ipe_model model, const ipe_fluid *f, con
 int ipe_dynamics_inertia_free(const ipe_body *b, const ipe_fluid *f, const double x[3],
                               const double q[4], double v[3], double w[3]);
 
-/* The particle's mass matrix for the model, body axes (M_b or Md_b of ipe_body). */
+/* The particle's mass matrix for the model, body axes (M_b or Md_b of ipe_body; M_b for the
+ * barycentre model, whose motion is the coupled one); NULL for IPE_MODEL_INERTIA_FREE. */
 const double *ipe_dynamics_mass_matrix_b(const ipe_body *b, ipe_model model);
 
 /* Kinetic energy 1/2 m v_C^2 + 1/2 w.J_C w [J] and angular momentum about C, lab

@@ -21,30 +21,26 @@ void ipe_fluid_velocity(const ipe_fluid *f, const double x[3], double u[3])
 int ipe_fluid_check(const ipe_fluid *f, char *msg, size_t msglen)
 {
     const char *bad = NULL;
-    for (int i = 0; i < 3 && !bad; ++i)
-    {
-        bad = !isfinite(f->x0[i]) ? "x0" : !isfinite(f->u[i]) ? "u" : !isfinite(f->g[i]) ? "g" : NULL;
+    for (int i = 0; i < 3 && !bad; ++i) {
+        bad = !isfinite(f->x0[i])  ? "x0"
+              : !isfinite(f->u[i]) ? "u"
+              : !isfinite(f->g[i]) ? "g"
+                                   : NULL;
     }
-    for (int i = 0; i < 9 && !bad; ++i)
-    {
+    for (int i = 0; i < 9 && !bad; ++i) {
         bad = !isfinite(f->L[i]) ? "L" : NULL;
     }
-    if (!bad)
-    {
+    if (!bad) {
         bad = !isfinite(f->rho) ? "rho" : !isfinite(f->mu) ? "mu" : NULL;
     }
-    if (bad)
-    {
-        if (msg && msglen > 0)
-        {
+    if (bad) {
+        if (msg && msglen > 0) {
             snprintf(msg, msglen, "fluid %s: non-finite value", bad);
         }
         return IPE_ENONFINITE;
     }
-    if (f->rho < 0.0 || f->mu < 0.0 || (f->mu == 0.0 && f->rho > 0.0))
-    {
-        if (msg && msglen > 0)
-        {
+    if (f->rho < 0.0 || f->mu < 0.0 || (f->mu == 0.0 && f->rho > 0.0)) {
+        if (msg && msglen > 0) {
             snprintf(msg, msglen,
                      "fluid rho = %g, mu = %g: need rho >= 0 and mu > 0, or rho = mu = 0 "
                      "(vacuum)",
@@ -52,8 +48,7 @@ int ipe_fluid_check(const ipe_fluid *f, char *msg, size_t msglen)
         }
         return IPE_EINVAL;
     }
-    if (msg && msglen > 0)
-    {
+    if (msg && msglen > 0) {
         msg[0] = '\0';
     }
     return IPE_SUCCESS;

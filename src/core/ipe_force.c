@@ -15,25 +15,19 @@ void ipe_force_fluid_rotation(const double L[9], const double R[9], double Omega
 {
     /* A = R L R^T; d' and w' are its symmetric and antisymmetric parts (MODEL §4). */
     double T[9], A[9];
-    for (int i = 0; i < 3; ++i)
-    {
-        for (int j = 0; j < 3; ++j)
-        {
+    for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j) {
             T[3 * i + j] = R[3 * i] * L[j] + R[3 * i + 1] * L[3 + j] + R[3 * i + 2] * L[6 + j];
         }
     }
-    for (int i = 0; i < 3; ++i)
-    {
-        for (int j = 0; j < 3; ++j)
-        {
+    for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j) {
             A[3 * i + j] =
                 T[3 * i] * R[3 * j] + T[3 * i + 1] * R[3 * j + 1] + T[3 * i + 2] * R[3 * j + 2];
         }
     }
-    for (int i = 0; i < 3; ++i)
-    {
-        for (int j = 0; j < 3; ++j)
-        {
+    for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j) {
             d_b[3 * i + j] = 0.5 * (A[3 * i + j] + A[3 * j + i]);
         }
     }
@@ -43,16 +37,15 @@ void ipe_force_fluid_rotation(const double L[9], const double R[9], double Omega
     Omega_b[2] = 0.5 * (A[3] - A[1]);
 }
 
-void ipe_force_loads(const ipe_body *b, const ipe_fluid *f, const ipe_state *s,
-                     const double R[9], ipe_loads *out)
+void ipe_force_loads(const ipe_body *b, const ipe_fluid *f, const ipe_state *s, const double R[9],
+                     ipe_loads *out)
 {
     const double mu = f->mu;
 
     /* Drag at G (Eq. 34) with the fluid velocity at x_G. */
     double u[3], rel[3], rel_b[3];
     ipe_fluid_velocity(f, s->x, u);
-    for (int i = 0; i < 3; ++i)
-    {
+    for (int i = 0; i < 3; ++i) {
         rel[i] = u[i] - s->v[i];
     }
     ipe_mv3(R, rel, rel_b);
@@ -63,8 +56,7 @@ void ipe_force_loads(const ipe_body *b, const ipe_fluid *f, const ipe_state *s,
     /* Gravity at C, buoyancy at G (Eq. 32-33), torque of gravity about G (Eq. 43-45). */
     double rC[3];
     ipe_mtv3(R, b->rC_b, rC);
-    for (int i = 0; i < 3; ++i)
-    {
+    for (int i = 0; i < 3; ++i) {
         out->gravity[i] = b->m * f->g[i];
         out->buoyancy[i] = -f->rho * b->V * f->g[i];
     }
@@ -78,8 +70,7 @@ void ipe_force_loads(const ipe_body *b, const ipe_fluid *f, const ipe_state *s,
     double Om_b[3], w_b[3], de1[3];
     ipe_mv3(R, Om, Om_b);
     ipe_mv3(R, s->w, w_b);
-    for (int i = 0; i < 3; ++i)
-    {
+    for (int i = 0; i < 3; ++i) {
         /* (d e'1)_i with d = (L + L^T)/2 */
         de1[i] = 0.5 * ((L[3 * i] + L[i]) * R[0] + (L[3 * i + 1] + L[3 + i]) * R[1] +
                         (L[3 * i + 2] + L[6 + i]) * R[2]);

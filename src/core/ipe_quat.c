@@ -61,14 +61,11 @@ void ipe_quat_exp(const double theta[3], double q[4])
 {
     const double t2 = theta[0] * theta[0] + theta[1] * theta[1] + theta[2] * theta[2];
     double c, sinc; /* cos(t/2) and sin(t/2)/t */
-    if (t2 < 1e-6)
-    {
+    if (t2 < 1e-6) {
         /* Taylor to t^4: the next terms are below t^6/46080 < 3e-23. */
         c = 1.0 - t2 / 8.0 * (1.0 - t2 / 48.0);
         sinc = 0.5 * (1.0 - t2 / 24.0 * (1.0 - t2 / 80.0));
-    }
-    else
-    {
+    } else {
         const double t = sqrt(t2);
         c = cos(0.5 * t);
         sinc = sin(0.5 * t) / t;
@@ -89,8 +86,7 @@ void ipe_quat_rotate(double q[4], const double theta[3])
      * steps (a plain product would random-walk away). */
     const double n2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2] + r[3] * r[3];
     const double c = 1.5 - 0.5 * n2;
-    for (int i = 0; i < 4; ++i)
-    {
+    for (int i = 0; i < 4; ++i) {
         q[i] = c * r[i];
     }
 }
@@ -107,13 +103,11 @@ void ipe_quat_rate(const double q[4], const double w[3], double dqdt[4])
 int ipe_quat_normalise(double q[4])
 {
     const double n2 = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
-    if (!(n2 > 0.0) || !isfinite(n2))
-    {
+    if (!(n2 > 0.0) || !isfinite(n2)) {
         return -1;
     }
     const double s = 1.0 / sqrt(n2);
-    for (int i = 0; i < 4; ++i)
-    {
+    for (int i = 0; i < 4; ++i) {
         q[i] *= s;
     }
     return 0;

@@ -24,15 +24,14 @@
 #endif
 
 /* Below this x^2 the series are used; 30 terms leave a remainder below 0.25^29 ~ 3e-18. */
-#define SERIES_X2 0.25
+#define SERIES_X2    0.25
 #define SERIES_TERMS 30
 
 /* Horner sums of the four series above, all at once. */
 static void series(double x2, double *s11, double *s22, double *sa, double *sg)
 {
     double a = 0.0, b = 0.0, c = 0.0, d = 0.0;
-    for (int k = SERIES_TERMS; k >= 1; --k)
-    {
+    for (int k = SERIES_TERMS; k >= 1; --k) {
         const double den = (2.0 * k - 1.0) * (2.0 * k + 1.0);
         a = a * x2 + 4.0 * k / den;
         b = b * x2 + 4.0 * (k + 1.0) / den;
@@ -49,8 +48,7 @@ void ipe_resistance_translation(double lambda, double *K11, double *K22)
 {
     const double l2m1 = (lambda - 1.0) * (lambda + 1.0); /* lambda^2 - 1 without cancellation */
     const double x2 = l2m1 / (lambda * lambda);
-    if (x2 < SERIES_X2)
-    {
+    if (x2 < SERIES_X2) {
         double s11, s22, sa, sg;
         series(x2, &s11, &s22, &sa, &sg);
         *K11 = 8.0 * lambda / s11;
@@ -70,8 +68,7 @@ void ipe_resistance_jeffery_integrals(double lambda, double *alpha0, double *gam
 {
     const double l2m1 = (lambda - 1.0) * (lambda + 1.0);
     const double x2 = l2m1 / (lambda * lambda);
-    if (x2 < SERIES_X2)
-    {
+    if (x2 < SERIES_X2) {
         double s11, s22, sa, sg;
         series(x2, &s11, &s22, &sa, &sg);
         *alpha0 = sa;

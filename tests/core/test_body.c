@@ -30,8 +30,7 @@ static ipe_body make_body(const ipe_params *p, int expect)
     ipe_body b;
     char msg[IPE_MSG_LEN];
     const int status = ipe_body_init(&b, p, msg, sizeof msg);
-    if (status != expect)
-    {
+    if (status != expect) {
         fail_msg("ipe_body_init returned %s, expected %s: %s", ipe_status_name(status),
                  ipe_status_name(expect), msg);
     }
@@ -53,20 +52,16 @@ static void test_eq19_homogeneous_inertia_closed_form(void **state)
     assert_true(b.dm_s == 0.0 && b.r_s == 0.0 && b.rho_s == b.rho_e && b.protrudes == 0);
     const double J[3] = {m / 5.0 * 2.0 * a3 * a3, m / 5.0 * a3 * a3 * (1.0 + l * l),
                          m / 5.0 * a3 * a3 * (1.0 + l * l)};
-    for (int i = 0; i < 3; ++i)
-    {
+    for (int i = 0; i < 3; ++i) {
         assert_true(b.rC_b[i] == 0.0);
-        for (int j = 0; j < 3; ++j)
-        {
+        for (int j = 0; j < 3; ++j) {
             const double e = i == j ? J[i] : 0.0;
             assert_true(fabs(b.JG_b[3 * i + j] - e) < 2e-15 * J[i]);
             assert_true(b.JC_b[3 * i + j] == b.JG_b[3 * i + j]);
         }
     }
-    for (int i = 0; i < 6; ++i)
-    {
-        for (int j = 0; j < 6; ++j)
-        {
+    for (int i = 0; i < 6; ++i) {
+        for (int j = 0; j < 6; ++j) {
             const double e = i != j ? 0.0 : i < 3 ? m : J[i - 3];
             assert_true(fabs(b.M_b[6 * i + j] - e) <= 2e-15 * (i < 3 ? m : J[i - 3]));
             assert_true(b.Md_b[6 * i + j] == b.M_b[6 * i + j]);
@@ -86,7 +81,8 @@ static void test_eq19_homogeneous_inertia_closed_form(void **state)
     pa.a3 = a3;
     const ipe_body c = make_body(&pa, IPE_SUCCESS);
     /* a3 -> d_eq -> a3 through cbrt: a few ulps */
-    assert_true(rel(c.d_eq, d) < 4e-15 && rel(c.m, b.m) < 8e-15 && rel(c.JG_b[4], b.JG_b[4]) < 1.2e-14);
+    assert_true(rel(c.d_eq, d) < 4e-15 && rel(c.m, b.m) < 8e-15 &&
+                rel(c.JG_b[4], b.JG_b[4]) < 1.2e-14);
 }
 
 /* Eq. 18 and Steiner (Eq. 20) with a general 3-D inclusion offset: rC = dm_s r_s / m, and
@@ -105,22 +101,18 @@ static void test_eq18_eq20_barycentre_steiner(void **state)
     const double rs = 0.5 * p.d_s, Vs = 4.0 / 3.0 * M_PI * rs * rs * rs;
     const double me = 2560.0 * b.V, dm = 2.0 * 2560.0 * Vs, m = me + dm;
     assert_true(rel(b.m, m) < 1e-15 && rel(b.dm_s, dm) < 1e-15);
-    for (int i = 0; i < 3; ++i)
-    {
+    for (int i = 0; i < 3; ++i) {
         assert_true(rel(b.rC_b[i], dm * p.r_s_b[i] / m) < 1e-15);
     }
     const double Je[3] = {me * 2.0 * a3 * a3 / 5.0, me * (a1 * a1 + a3 * a3) / 5.0,
                           me * (a1 * a1 + a3 * a3) / 5.0};
     double dG[3], dS[3];
-    for (int i = 0; i < 3; ++i)
-    {
+    for (int i = 0; i < 3; ++i) {
         dG[i] = -b.rC_b[i];
         dS[i] = p.r_s_b[i] - b.rC_b[i];
     }
-    for (int i = 0; i < 3; ++i)
-    {
-        for (int j = 0; j < 3; ++j)
-        {
+    for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j) {
             const double d = i == j ? 1.0 : 0.0;
             const double JC = d * Je[i] + me * (d * ipe_dot3(dG, dG) - dG[i] * dG[j]) +
                               d * 0.4 * dm * rs * rs + dm * (d * ipe_dot3(dS, dS) - dS[i] * dS[j]);
@@ -129,12 +121,11 @@ static void test_eq18_eq20_barycentre_steiner(void **state)
         }
     }
     const double v[3] = {0.3, -0.7, 0.2}, w[3] = {1e3, 2e3, -5e2};
-    double V6[6] = {v[0], v[1], v[2], w[0], w[1], w[2]}, P[6], wr[3], rv[3], Jw[3];
-    for (int i = 0; i < 6; ++i)
-    {
+    const double V6[6] = {v[0], v[1], v[2], w[0], w[1], w[2]};
+    double P[6], wr[3], rv[3], Jw[3];
+    for (int i = 0; i < 6; ++i) {
         P[i] = 0.0;
-        for (int j = 0; j < 6; ++j)
-        {
+        for (int j = 0; j < 6; ++j) {
             P[i] += b.M_b[6 * i + j] * V6[j];
             assert_true(b.M_b[6 * i + j] == b.M_b[6 * j + i]);
         }
@@ -142,16 +133,13 @@ static void test_eq18_eq20_barycentre_steiner(void **state)
     ipe_cross3(w, b.rC_b, wr);
     ipe_cross3(b.rC_b, v, rv);
     ipe_mv3(b.JG_b, w, Jw);
-    for (int i = 0; i < 3; ++i)
-    {
+    for (int i = 0; i < 3; ++i) {
         assert_true(fabs(P[i] - m * (v[i] + wr[i])) < 1e-14 * m);
         assert_true(fabs(P[3 + i] - (Jw[i] + m * rv[i])) < 1e-13 * (fabs(Jw[i]) + m * 1e-7));
     }
     /* the decoupled matrix drops exactly the coupling blocks */
-    for (int i = 0; i < 3; ++i)
-    {
-        for (int j = 0; j < 3; ++j)
-        {
+    for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j) {
             assert_true(b.Md_b[6 * i + 3 + j] == 0.0 && b.Md_b[6 * (3 + i) + j] == 0.0);
             assert_true(b.Md_b[6 * (3 + i) + 3 + j] == b.JG_b[3 * i + j]);
         }
@@ -211,14 +199,13 @@ static void test_cases_B_C_D_particles(void **state)
     const double x = 0.8 * a1;
     assert_true(rel(b.V, V) < 1e-15 && rel(b.m, m) < 1e-15 && rel(b.rC_b[0], dm * x / m) < 1e-15);
     assert_true(rel(b.JG_b[0], 2560.0 * V * 0.4 * a3 * a3 + 0.4 * dm * 1e-14) < 1e-14);
-    assert_true(rel(b.JG_b[4], 2560.0 * V * 0.2 * (a1 * a1 + a3 * a3) + 0.4 * dm * 1e-14 + dm * x * x) <
-                1e-14);
+    assert_true(rel(b.JG_b[4], 2560.0 * V * 0.2 * (a1 * a1 + a3 * a3) + 0.4 * dm * 1e-14 +
+                                   dm * x * x) < 1e-14);
     assert_true(b.JG_b[8] == b.JG_b[4] && b.protrudes == 0);
     assert_true(fabs(b.m - 1.3430937e-15) < 1e-22); /* 2560 pi/6 1e-18 (1 + 0.25 0.008) */
 
     const double mh[4] = {0.05, 0.1, 0.15, 0.2};
-    for (int i = 0; i < 4; ++i)
-    {
+    for (int i = 0; i < 4; ++i) {
         const ipe_params pc = problem_shear_params(mh[i]);
         const ipe_body c = make_body(&pc, IPE_SUCCESS);
         assert_true(rel(c.dm_s / c.m_e, mh[i]) < 1e-15 && c.protrudes == 0);
@@ -246,8 +233,7 @@ static void expect_reject(const ipe_params *p, const char *name)
     memcpy(&ref, &b, sizeof b);
     char msg[IPE_MSG_LEN] = "";
     assert_int_equal(ipe_body_init(&b, p, msg, sizeof msg), IPE_EINVAL);
-    if (strstr(msg, name) != msg)
-    {
+    if (strstr(msg, name) != msg) {
         fail_msg("message '%s' does not start with '%s'", msg, name);
     }
     assert_true(memcmp(&b, &ref, sizeof b) == 0);
@@ -334,19 +320,15 @@ static double brute_distance(double a1, double a3, const double y[3])
 {
     double best = INFINITY, bt = 0.0, bp = 0.0;
     double t0 = 0.0, t1 = M_PI, p0 = -M_PI, p1 = M_PI;
-    for (int level = 0; level < 14; ++level)
-    {
+    for (int level = 0; level < 14; ++level) {
         const int n = level == 0 ? 400 : 40;
         const double dt = (t1 - t0) / n, dp = (p1 - p0) / n;
-        for (int i = 0; i <= n; ++i)
-        {
-            for (int j = 0; j <= n; ++j)
-            {
+        for (int i = 0; i <= n; ++i) {
+            for (int j = 0; j <= n; ++j) {
                 const double t = t0 + i * dt, ph = p0 + j * dp;
                 const double x[3] = {a1 * cos(t), a3 * sin(t) * cos(ph), a3 * sin(t) * sin(ph)};
                 const double d = hypot(hypot(x[0] - y[0], x[1] - y[1]), x[2] - y[2]);
-                if (d < best)
-                {
+                if (d < best) {
                     best = d, bt = t, bp = ph;
                 }
             }
@@ -367,11 +349,10 @@ static void test_protrusion_warning(void **state)
     /* on the axis: foot off the axis (0.8 a1), at the tip (0.98 a1 > (1 - 1/lambda^2) a1);
      * on the equatorial plane; general; sphere; at G */
     const double lams[] = {6.0, 6.0, 20.0, 1.5, 6.0, 6.0, 3.0, 1.0, 1.5};
-    const double off[][3] = {{0.8, 0, 0},  {0.98, 0, 0},  {0.8, 0, 0},      {0.5, 0, 0},
-                             {0, 0.5, 0},  {0.3, 0.5, 0}, {0.2, 0.3, -0.4}, {0.3, 0.2, 0.1},
-                             {0, 0, 0}};
-    for (size_t k = 0; k < sizeof lams / sizeof lams[0]; ++k)
-    {
+    const double off[][3] = {{0.8, 0, 0},      {0.98, 0, 0},    {0.8, 0, 0},
+                             {0.5, 0, 0},      {0, 0.5, 0},     {0.3, 0.5, 0},
+                             {0.2, 0.3, -0.4}, {0.3, 0.2, 0.1}, {0, 0, 0}};
+    for (size_t k = 0; k < sizeof lams / sizeof lams[0]; ++k) {
         ipe_params p = problem_settling_params(2.0);
         p.lambda = lams[k];
         const double a3 = p.d_eq / (2.0 * cbrt(p.lambda)), a1 = p.lambda * a3;
@@ -394,13 +375,10 @@ static void test_protrusion_warning(void **state)
     ipe_params p = problem_settling_params(2.0);
     const double a3 = p.d_eq / (2.0 * cbrt(6.0)), a1 = 6.0 * a3;
     const double rsv[] = {0.10e-6, 0.15e-6, 0.155e-6, 0.17e-6, 0.2e-6};
-    for (size_t k = 0; k < sizeof rsv / sizeof rsv[0]; ++k)
-    {
+    for (size_t k = 0; k < sizeof rsv / sizeof rsv[0]; ++k) {
         double fmax = 0.0;
-        for (int i = 0; i <= 600; ++i)
-        {
-            for (int j = 0; j < 1200; ++j)
-            {
+        for (int i = 0; i <= 600; ++i) {
+            for (int j = 0; j < 1200; ++j) {
                 const double t = M_PI * i / 600, ph = 2.0 * M_PI * j / 1200;
                 const double x = p.r_s_b[0] + rsv[k] * cos(t), yy = rsv[k] * sin(t) * cos(ph),
                              z = rsv[k] * sin(t) * sin(ph);
@@ -408,8 +386,7 @@ static void test_protrusion_warning(void **state)
                 fmax = fv > fmax ? fv : fmax;
             }
         }
-        if (fabs(fmax - 1.0) < 1e-3)
-        {
+        if (fabs(fmax - 1.0) < 1e-3) {
             continue; /* too close to call by sampling */
         }
         p.d_s = 2.0 * rsv[k];
@@ -430,39 +407,32 @@ static void test_support_function(void **state)
     const ipe_body s = make_body(&p, IPE_SUCCESS);
     double q[4], n[3], c[3], R[9];
     ipe_quat_from_euler(0.3, 1.1, -2.0, q);
-    for (int k = 0; k < 20; ++k)
-    {
+    for (int k = 0; k < 20; ++k) {
         const double th = 0.3 * k, ph = 0.7 * k;
         n[0] = sin(th) * cos(ph), n[1] = sin(th) * sin(ph), n[2] = cos(th);
         const double h = ipe_body_support(&s, q, n, c);
         assert_true(rel(h, 0.5e-6) < 1e-15);
-        for (int i = 0; i < 3; ++i)
-        {
+        for (int i = 0; i < 3; ++i) {
             assert_true(fabs(c[i] - 0.5e-6 * n[i]) < 1e-15 * 0.5e-6);
         }
     }
     p = problem_settling_params(1.0);
     const ipe_body b = make_body(&p, IPE_SUCCESS);
     ipe_quat_to_matrix(q, R);
-    for (int i = 0; i < 3; ++i)
-    {
+    for (int i = 0; i < 3; ++i) {
         const double h = ipe_body_support(&b, q, R + 3 * i, c); /* n = body axis i */
         assert_true(rel(h, b.a[i]) < 1e-15);
-        for (int j = 0; j < 3; ++j)
-        {
+        for (int j = 0; j < 3; ++j) {
             assert_true(fabs(c[j] - b.a[i] * R[3 * i + j]) < 1e-15 * b.a[0]);
         }
     }
-    for (int k = 0; k < 5; ++k)
-    {
+    for (int k = 0; k < 5; ++k) {
         const double th = 0.5 + 0.4 * k, ph = 1.3 * k;
         n[0] = sin(th) * cos(ph), n[1] = sin(th) * sin(ph), n[2] = cos(th);
         const double h = ipe_body_support(&b, q, n, c);
         double hmax = -INFINITY;
-        for (int i = 0; i <= 1000; ++i)
-        {
-            for (int j = 0; j < 2000; ++j)
-            {
+        for (int i = 0; i <= 1000; ++i) {
+            for (int j = 0; j < 2000; ++j) {
                 const double t = M_PI * i / 1000, f = 2.0 * M_PI * j / 2000;
                 const double xb[3] = {b.a[0] * cos(t), b.a[1] * sin(t) * cos(f),
                                       b.a[2] * sin(t) * sin(f)};

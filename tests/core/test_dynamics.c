@@ -34,8 +34,7 @@ static ipe_body make_body(ipe_params p)
 {
     ipe_body b;
     char msg[IPE_MSG_LEN];
-    if (ipe_body_init(&b, &p, msg, sizeof msg) < 0)
-    {
+    if (ipe_body_init(&b, &p, msg, sizeof msg) < 0) {
         fail_msg("ipe_body_init: %s", msg);
     }
     return b;
@@ -59,8 +58,7 @@ static double norm3(const double a[3])
 static void random_scene(ipe_fluid *f, ipe_state *s, double wscale)
 {
     *f = problem_still_air();
-    for (int i = 0; i < 3; ++i)
-    {
+    for (int i = 0; i < 3; ++i) {
         f->x0[i] = 1e-5 * urand();
         f->u[i] = 0.1 * urand();
         f->g[i] = 10.0 * urand();
@@ -68,12 +66,10 @@ static void random_scene(ipe_fluid *f, ipe_state *s, double wscale)
         s->v[i] = 0.1 * urand();
         s->w[i] = wscale * urand();
     }
-    for (int i = 0; i < 9; ++i)
-    {
+    for (int i = 0; i < 9; ++i) {
         f->L[i] = 1e3 * urand();
     }
-    for (int i = 0; i < 4; ++i)
-    {
+    for (int i = 0; i < 4; ++i) {
         s->q[i] = urand();
     }
     ipe_quat_normalise(s->q);
@@ -82,15 +78,11 @@ static void random_scene(ipe_fluid *f, ipe_state *s, double wscale)
 /* J_lab = R^T J_b R. */
 static void to_lab(const double R[9], const double Jb[9], double J[9])
 {
-    for (int i = 0; i < 3; ++i)
-    {
-        for (int j = 0; j < 3; ++j)
-        {
+    for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j) {
             double s = 0.0;
-            for (int k = 0; k < 3; ++k)
-            {
-                for (int l = 0; l < 3; ++l)
-                {
+            for (int k = 0; k < 3; ++k) {
+                for (int l = 0; l < 3; ++l) {
                     s += R[3 * k + i] * Jb[3 * k + l] * R[3 * l + j];
                 }
             }
@@ -109,8 +101,7 @@ static void accel_C(const ipe_body *b, const ipe_state *s, const double aG[3], c
     ipe_cross3(dw, rC, t1);
     ipe_cross3(s->w, rC, t2);
     ipe_cross3(s->w, t2, t3);
-    for (int i = 0; i < 3; ++i)
-    {
+    for (int i = 0; i < 3; ++i) {
         aC[i] = aG[i] + t1[i] + t3[i];
     }
 }
@@ -122,20 +113,17 @@ static void test_A2_coupled_equals_barycentre(void **state)
 {
     (void)state;
     const ipe_body b = body_3d();
-    for (int n = 0; n < 200; ++n)
-    {
+    for (int n = 0; n < 200; ++n) {
         ipe_fluid f;
         ipe_state s;
         random_scene(&f, &s, 1e4);
-        if (n % 4 == 3)
-        {
+        if (n % 4 == 3) {
             f.rho = f.mu = 0.0; /* vacuum */
         }
         double a1[3], w1[3], a2[3], w2[3];
         assert_int_equal(ipe_dynamics_rhs(&b, IPE_MODEL_COUPLED, &f, &s, a1, w1), IPE_SUCCESS);
         assert_int_equal(ipe_dynamics_rhs(&b, IPE_MODEL_BARYCENTRE, &f, &s, a2, w2), IPE_SUCCESS);
-        for (int i = 0; i < 3; ++i)
-        {
+        for (int i = 0; i < 3; ++i) {
             assert_true(fabs(a1[i] - a2[i]) < 1e-10 * norm3(a1));
             assert_true(fabs(w1[i] - w2[i]) < 1e-10 * norm3(w1));
         }
@@ -150,8 +138,7 @@ static void test_eq29_coupled_residual_lab_frame(void **state)
 {
     (void)state;
     const ipe_body b = body_3d();
-    for (int n = 0; n < 100; ++n)
-    {
+    for (int n = 0; n < 100; ++n) {
         ipe_fluid f;
         ipe_state s;
         random_scene(&f, &s, 1e4);
@@ -171,8 +158,7 @@ static void test_eq29_coupled_residual_lab_frame(void **state)
         ipe_mv3(J, s.w, Jw);
         ipe_cross3(s.w, Jw, wJw);
         double F[3], T[3], r1[3], r2[3];
-        for (int i = 0; i < 3; ++i)
-        {
+        for (int i = 0; i < 3; ++i) {
             F[i] = ld.drag[i] + ld.gravity[i] + ld.buoyancy[i];
             T[i] = ld.jeffery[i] + ld.T_grav_G[i];
             r1[i] = b.m * a[i] - b.m * rdw[i] - (F[i] - b.m * wwr[i]);
@@ -191,16 +177,14 @@ static void test_decoupled_equals_coupled_when_rC0(void **state)
     (void)state;
     const ipe_body h = make_body(problem_shear_params(0.0));
     const ipe_body b = body_3d();
-    for (int n = 0; n < 100; ++n)
-    {
+    for (int n = 0; n < 100; ++n) {
         ipe_fluid f;
         ipe_state s;
         random_scene(&f, &s, 1e4);
         double a1[3], w1[3], a2[3], w2[3];
         assert_int_equal(ipe_dynamics_rhs(&h, IPE_MODEL_COUPLED, &f, &s, a1, w1), IPE_SUCCESS);
         assert_int_equal(ipe_dynamics_rhs(&h, IPE_MODEL_DECOUPLED, &f, &s, a2, w2), IPE_SUCCESS);
-        for (int i = 0; i < 3; ++i)
-        {
+        for (int i = 0; i < 3; ++i) {
             assert_true(fabs(a1[i] - a2[i]) < 1e-12 * norm3(a1));
             assert_true(fabs(w1[i] - w2[i]) < 1e-12 * norm3(w1));
         }
@@ -219,31 +203,26 @@ static void test_A2_vacuum_free_fall(void **state)
     (void)state;
     const ipe_body b = body_3d();
     const ipe_model models[2] = {IPE_MODEL_COUPLED, IPE_MODEL_BARYCENTRE};
-    for (int n = 0; n < 50; ++n)
-    {
+    for (int n = 0; n < 50; ++n) {
         ipe_fluid f;
         ipe_state s;
         random_scene(&f, &s, 1e4);
         f.rho = f.mu = 0.0;
-        for (int k = 0; k < 2; ++k)
-        {
+        for (int k = 0; k < 2; ++k) {
             double a[3], dw[3], aC[3];
             assert_int_equal(ipe_dynamics_rhs(&b, models[k], &f, &s, a, dw), IPE_SUCCESS);
             accel_C(&b, &s, a, dw, aC);
-            for (int i = 0; i < 3; ++i)
-            {
+            for (int i = 0; i < 3; ++i) {
                 /* |w|^2 |rC| ~ 1e8 x 5e-8 = 5 m/s^2 of centripetal term cancels here */
                 assert_true(fabs(aC[i] - f.g[i]) < 1e-12 * (norm3(f.g) + norm3(a)));
             }
         }
         memset(s.v, 0, sizeof s.v);
         memset(s.w, 0, sizeof s.w);
-        for (int k = 0; k < 2; ++k)
-        {
+        for (int k = 0; k < 2; ++k) {
             double a[3], dw[3];
             assert_int_equal(ipe_dynamics_rhs(&b, models[k], &f, &s, a, dw), IPE_SUCCESS);
-            for (int i = 0; i < 3; ++i)
-            {
+            for (int i = 0; i < 3; ++i) {
                 assert_true(dw[i] == 0.0);
                 assert_true(fabs(a[i] - f.g[i]) <= 1e-15 * norm3(f.g));
             }
@@ -260,8 +239,7 @@ static void test_model5_inertia_free_balance(void **state)
 {
     (void)state;
     const ipe_body b = body_3d();
-    for (int n = 0; n < 200; ++n)
-    {
+    for (int n = 0; n < 200; ++n) {
         ipe_fluid f;
         ipe_state s;
         random_scene(&f, &s, 0.0);
@@ -271,8 +249,7 @@ static void test_model5_inertia_free_balance(void **state)
         ipe_quat_to_matrix(s.q, R);
         ipe_force_loads(&b, &f, &s, R, &ld);
         double F[3], T[3];
-        for (int i = 0; i < 3; ++i)
-        {
+        for (int i = 0; i < 3; ++i) {
             F[i] = ld.drag[i] + ld.gravity[i] + ld.buoyancy[i];
             T[i] = ld.jeffery[i] + ld.T_grav_G[i];
         }
@@ -331,8 +308,7 @@ static void test_A3_jeffery_orbit_period(void **state)
     const ipe_fluid f = problem_shear(gd, x0);
     const int N = 20000;
     double T = 0.0;
-    for (int k = 0; k < N; ++k)
-    {
+    for (int k = 0; k < N; ++k) {
         const double phi = 2.0 * M_PI * k / N;
         double q[4], v[3], w[3], u[3];
         ipe_quat_from_euler(phi, 0.0, 0.0, q);
@@ -357,8 +333,7 @@ static void test_A2_invariants(void **state)
 {
     (void)state;
     const ipe_body b = body_3d();
-    for (int n = 0; n < 20; ++n)
-    {
+    for (int n = 0; n < 20; ++n) {
         ipe_fluid f;
         ipe_state s;
         random_scene(&f, &s, 1e4);
@@ -370,16 +345,13 @@ static void test_A2_invariants(void **state)
         double vb[3], wb[3], V6[6], MV[6];
         ipe_mv3(R, s.v, vb);
         ipe_mv3(R, s.w, wb);
-        for (int i = 0; i < 3; ++i)
-        {
+        for (int i = 0; i < 3; ++i) {
             V6[i] = vb[i], V6[3 + i] = wb[i];
         }
         double E6 = 0.0;
-        for (int i = 0; i < 6; ++i)
-        {
+        for (int i = 0; i < 6; ++i) {
             MV[i] = 0.0;
-            for (int j = 0; j < 6; ++j)
-            {
+            for (int j = 0; j < 6; ++j) {
                 MV[i] += b.M_b[6 * i + j] * V6[j];
             }
             E6 += 0.5 * V6[i] * MV[i];
@@ -388,21 +360,18 @@ static void test_A2_invariants(void **state)
         double J[9], Jw[3];
         to_lab(R, b.JC_b, J);
         ipe_mv3(J, s.w, Jw);
-        for (int i = 0; i < 3; ++i)
-        {
+        for (int i = 0; i < 3; ++i) {
             assert_true(fabs(L[i] - Jw[i]) < 1e-13 * norm3(Jw));
         }
         /* d/dt along the motion */
         double a[3], dw[3];
         assert_int_equal(ipe_dynamics_rhs(&b, IPE_MODEL_COUPLED, &f, &s, a, dw), IPE_SUCCESS);
         const double h = 1e-7;
-        double Ep, Em, Lp[3], Lm[3];
-        for (int sg = -1; sg <= 1; sg += 2)
-        {
+        double Ep = 0.0, Em = 0.0, Lp[3] = {0.0, 0.0, 0.0}, Lm[3] = {0.0, 0.0, 0.0};
+        for (int sg = -1; sg <= 1; sg += 2) {
             ipe_state t = s;
             double th[3];
-            for (int i = 0; i < 3; ++i)
-            {
+            for (int i = 0; i < 3; ++i) {
                 t.x[i] += sg * h * s.v[i];
                 t.v[i] += sg * h * a[i];
                 t.w[i] += sg * h * dw[i];
@@ -414,8 +383,7 @@ static void test_A2_invariants(void **state)
         /* first-order rates cancel; the remainder is O(h |w| ...) relative to E |w| */
         const double wn = norm3(s.w);
         assert_true(fabs(Ep - Em) / (2.0 * h) < 1e-6 * E * wn);
-        for (int i = 0; i < 3; ++i)
-        {
+        for (int i = 0; i < 3; ++i) {
             assert_true(fabs(Lp[i] - Lm[i]) / (2.0 * h) < 1e-6 * norm3(L) * wn);
         }
     }
@@ -437,8 +405,7 @@ static void test_nonfinite_and_misuse(void **state)
     ipe_state s;
     random_scene(&f, &s, 1e3);
     double a[3] = {7.0, 7.0, 7.0}, dw[3] = {7.0, 7.0, 7.0};
-    for (int m = 0; m < 3; ++m)
-    {
+    for (int m = 0; m < 3; ++m) {
         ipe_state t = s;
         t.w[1] = NAN;
         assert_int_equal(ipe_dynamics_rhs(&b, (ipe_model)m, &f, &t, a, dw), IPE_ENONFINITE);
@@ -448,8 +415,7 @@ static void test_nonfinite_and_misuse(void **state)
         g.L[4] = NAN;
         assert_int_equal(ipe_dynamics_rhs(&b, (ipe_model)m, &g, &s, a, dw), IPE_ENONFINITE);
     }
-    for (int i = 0; i < 3; ++i)
-    {
+    for (int i = 0; i < 3; ++i) {
         assert_true(a[i] == 7.0 && dw[i] == 7.0);
     }
     assert_int_equal(ipe_dynamics_rhs(&b, IPE_MODEL_INERTIA_FREE, &f, &s, a, dw), IPE_EMODEL);
@@ -460,8 +426,7 @@ static void test_nonfinite_and_misuse(void **state)
     assert_int_equal(ipe_dynamics_inertia_free(&b, &f, s.x, q0, a, dw), IPE_ENONFINITE);
     ipe_fluid vac = problem_vacuum();
     assert_int_equal(ipe_dynamics_inertia_free(&b, &vac, s.x, s.q, a, dw), IPE_EINVAL);
-    for (int i = 0; i < 3; ++i)
-    {
+    for (int i = 0; i < 3; ++i) {
         assert_true(a[i] == 7.0 && dw[i] == 7.0);
     }
 }
@@ -471,8 +436,7 @@ static void test_model_names_and_mass_matrix(void **state)
 {
     (void)state;
     char msg[IPE_MSG_LEN];
-    for (int m = 0; m < IPE_N_MODELS; ++m)
-    {
+    for (int m = 0; m < IPE_N_MODELS; ++m) {
         ipe_model r;
         const char *name = ipe_model_name((ipe_model)m);
         assert_non_null(name);

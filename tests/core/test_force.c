@@ -31,8 +31,7 @@ static ipe_body make_body(ipe_params p)
 {
     ipe_body b;
     char msg[IPE_MSG_LEN];
-    if (ipe_body_init(&b, &p, msg, sizeof msg) < 0)
-    {
+    if (ipe_body_init(&b, &p, msg, sizeof msg) < 0) {
         fail_msg("ipe_body_init: %s", msg);
     }
     return b;
@@ -42,8 +41,7 @@ static ipe_body make_body(ipe_params p)
 static void random_scene(ipe_fluid *f, ipe_state *s)
 {
     *f = problem_still_air();
-    for (int i = 0; i < 3; ++i)
-    {
+    for (int i = 0; i < 3; ++i) {
         f->x0[i] = 1e-5 * urand();
         f->u[i] = 0.1 * urand();
         f->g[i] = 10.0 * urand();
@@ -51,12 +49,10 @@ static void random_scene(ipe_fluid *f, ipe_state *s)
         s->v[i] = 0.1 * urand();
         s->w[i] = 1e3 * urand();
     }
-    for (int i = 0; i < 9; ++i)
-    {
+    for (int i = 0; i < 9; ++i) {
         f->L[i] = 1e3 * urand();
     }
-    for (int i = 0; i < 4; ++i)
-    {
+    for (int i = 0; i < 4; ++i) {
         s->q[i] = urand();
     }
     ipe_quat_normalise(s->q);
@@ -85,8 +81,7 @@ static void test_A1_sphere_drag_and_torque(void **state)
     p.lambda = 1.0;
     const ipe_body b = make_body(p);
     const double a = 0.5e-6;
-    for (int n = 0; n < 100; ++n)
-    {
+    for (int n = 0; n < 100; ++n) {
         ipe_fluid f;
         ipe_state s;
         ipe_loads ld;
@@ -94,23 +89,19 @@ static void test_A1_sphere_drag_and_torque(void **state)
         random_scene(&f, &s);
         ipe_quat_to_matrix(s.q, R);
         ipe_force_loads(&b, &f, &s, R, &ld);
-        for (int i = 0; i < 3; ++i)
-        {
+        for (int i = 0; i < 3; ++i) {
             u[i] = f.u[i];
-            for (int j = 0; j < 3; ++j)
-            {
+            for (int j = 0; j < 3; ++j) {
                 u[i] += f.L[3 * i + j] * (s.x[j] - f.x0[j]);
             }
         }
         curl_half(f.L, Om);
         double Fe[3], Te[3];
-        for (int i = 0; i < 3; ++i)
-        {
+        for (int i = 0; i < 3; ++i) {
             Fe[i] = 6.0 * M_PI * f.mu * a * (u[i] - s.v[i]);
             Te[i] = 8.0 * M_PI * f.mu * a * a * a * (Om[i] - s.w[i]);
         }
-        for (int i = 0; i < 3; ++i)
-        {
+        for (int i = 0; i < 3; ++i) {
             assert_true(fabs(ld.drag[i] - Fe[i]) < 1e-14 * norm3(Fe));
             assert_true(fabs(ld.jeffery[i] - Te[i]) < 1e-14 * norm3(Te));
         }
@@ -123,8 +114,7 @@ static void test_eq34_spheroid_drag_tensor(void **state)
 {
     (void)state;
     const ipe_body b = make_body(problem_settling_params(1.25));
-    for (int n = 0; n < 100; ++n)
-    {
+    for (int n = 0; n < 100; ++n) {
         ipe_fluid f;
         ipe_state s;
         ipe_loads ld;
@@ -134,20 +124,16 @@ static void test_eq34_spheroid_drag_tensor(void **state)
         ipe_force_loads(&b, &f, &s, R, &ld);
         ipe_fluid_velocity(&f, s.x, u);
         double rel[3], Fe[3] = {0, 0, 0};
-        for (int i = 0; i < 3; ++i)
-        {
+        for (int i = 0; i < 3; ++i) {
             rel[i] = u[i] - s.v[i];
         }
-        for (int k = 0; k < 3; ++k)
-        {
+        for (int k = 0; k < 3; ++k) {
             const double c = M_PI * f.mu * b.a[2] * b.K[k] * ipe_dot3(R + 3 * k, rel);
-            for (int i = 0; i < 3; ++i)
-            {
+            for (int i = 0; i < 3; ++i) {
                 Fe[i] += c * R[3 * k + i];
             }
         }
-        for (int i = 0; i < 3; ++i)
-        {
+        for (int i = 0; i < 3; ++i) {
             assert_true(fabs(ld.drag[i] - Fe[i]) < 1e-14 * norm3(Fe));
         }
     }
@@ -162,7 +148,8 @@ static void test_eq34_spheroid_drag_tensor(void **state)
     ipe_quat_to_matrix(s.q, R);
     ipe_force_loads(&b, &f, &s, R, &ld);
     assert_true(fabs(ld.drag[1] - M_PI * f.mu * b.a[2] * b.K[0] * 1e-4) < 1e-14 * fabs(ld.drag[1]));
-    assert_true(fabs(ld.drag[0]) < 1e-15 * fabs(ld.drag[1]) && fabs(ld.drag[2]) < 1e-15 * fabs(ld.drag[1]));
+    assert_true(fabs(ld.drag[0]) < 1e-15 * fabs(ld.drag[1]) &&
+                fabs(ld.drag[2]) < 1e-15 * fabs(ld.drag[1]));
 }
 
 /* MODEL §4: d' = R d R^T and w' = R w R^T with Omega'1 = w'32, Omega'2 = w'13,
@@ -170,8 +157,7 @@ static void test_eq34_spheroid_drag_tensor(void **state)
 static void test_model4_fluid_rotation_body_axes(void **state)
 {
     (void)state;
-    for (int n = 0; n < 100; ++n)
-    {
+    for (int n = 0; n < 100; ++n) {
         ipe_fluid f;
         ipe_state s;
         double R[9], Om_b[3], d_b[9];
@@ -179,23 +165,17 @@ static void test_model4_fluid_rotation_body_axes(void **state)
         ipe_quat_to_matrix(s.q, R);
         ipe_force_fluid_rotation(f.L, R, Om_b, d_b);
         double d[9], w[9], dp[9], wp[9];
-        for (int i = 0; i < 3; ++i)
-        {
-            for (int j = 0; j < 3; ++j)
-            {
+        for (int i = 0; i < 3; ++i) {
+            for (int j = 0; j < 3; ++j) {
                 d[3 * i + j] = 0.5 * (f.L[3 * i + j] + f.L[3 * j + i]);
                 w[3 * i + j] = 0.5 * (f.L[3 * i + j] - f.L[3 * j + i]);
             }
         }
-        for (int i = 0; i < 3; ++i)
-        {
-            for (int j = 0; j < 3; ++j)
-            {
+        for (int i = 0; i < 3; ++i) {
+            for (int j = 0; j < 3; ++j) {
                 double sd = 0.0, sw = 0.0;
-                for (int k = 0; k < 3; ++k)
-                {
-                    for (int l = 0; l < 3; ++l)
-                    {
+                for (int k = 0; k < 3; ++k) {
+                    for (int l = 0; l < 3; ++l) {
                         sd += R[3 * i + k] * d[3 * k + l] * R[3 * j + l];
                         sw += R[3 * i + k] * w[3 * k + l] * R[3 * j + l];
                     }
@@ -204,8 +184,7 @@ static void test_model4_fluid_rotation_body_axes(void **state)
                 wp[3 * i + j] = sw;
             }
         }
-        for (int i = 0; i < 9; ++i)
-        {
+        for (int i = 0; i < 9; ++i) {
             assert_true(fabs(d_b[i] - dp[i]) < 1e-12);
         }
         assert_true(fabs(Om_b[0] - wp[3 * 2 + 1]) < 1e-12);
@@ -214,8 +193,7 @@ static void test_model4_fluid_rotation_body_axes(void **state)
         double Om[3], Omr[3];
         curl_half(f.L, Om);
         ipe_mv3(R, Om, Omr);
-        for (int i = 0; i < 3; ++i)
-        {
+        for (int i = 0; i < 3; ++i) {
             assert_true(fabs(Om_b[i] - Omr[i]) < 1e-12);
         }
     }
@@ -227,8 +205,7 @@ static void test_eq47_jeffery_torque_body_axes(void **state)
 {
     (void)state;
     const ipe_body b = make_body(problem_shear_params(0.1));
-    for (int n = 0; n < 100; ++n)
-    {
+    for (int n = 0; n < 100; ++n) {
         ipe_fluid f;
         ipe_state s;
         ipe_loads ld;
@@ -243,8 +220,7 @@ static void test_eq47_jeffery_torque_body_axes(void **state)
         const double Te[3] = {mu * b.cr_b[0] * (Om_b[0] - w_b[0]),
                               mu * (b.cs_b * d_b[2] + b.cr_b[1] * (Om_b[1] - w_b[1])),
                               mu * (-b.cs_b * d_b[1] + b.cr_b[2] * (Om_b[2] - w_b[2]))};
-        for (int i = 0; i < 3; ++i)
-        {
+        for (int i = 0; i < 3; ++i) {
             assert_true(fabs(T_b[i] - Te[i]) < 1e-13 * norm3(Te));
         }
     }
@@ -270,15 +246,14 @@ static void test_eq43_gravity_buoyancy_torque(void **state)
     double t[4], rC[4], T[3], mg[3];
     ipe_quat_mul(s.q, rb, t);
     ipe_quat_mul(t, qc, rC);
-    for (int i = 0; i < 3; ++i)
-    {
+    for (int i = 0; i < 3; ++i) {
         mg[i] = b.m * f.g[i];
         assert_true(fabs(ld.gravity[i] - mg[i]) <= 1e-15 * fabs(mg[i]));
-        assert_true(fabs(ld.buoyancy[i] + f.rho * b.V * f.g[i]) <= 1e-15 * fabs(f.rho * b.V * f.g[i]));
+        assert_true(fabs(ld.buoyancy[i] + f.rho * b.V * f.g[i]) <=
+                    1e-15 * fabs(f.rho * b.V * f.g[i]));
     }
     ipe_cross3(rC + 1, mg, T);
-    for (int i = 0; i < 3; ++i)
-    {
+    for (int i = 0; i < 3; ++i) {
         assert_true(fabs(ld.T_grav_G[i] - T[i]) < 1e-14 * norm3(T));
     }
     /* heavy end down: inclusion along +e'1 and g along -x2 with e'1 = x1 turns e'1 down */
@@ -301,8 +276,7 @@ static void test_eq39_free_couple(void **state)
     ipe_params p = problem_settling_params(2.0);
     p.r_s_b[2] = 0.1e-6;
     const ipe_body b = make_body(p);
-    for (int n = 0; n < 50; ++n)
-    {
+    for (int n = 0; n < 50; ++n) {
         ipe_fluid f;
         ipe_state s;
         ipe_loads l1, l2;
@@ -311,27 +285,23 @@ static void test_eq39_free_couple(void **state)
         ipe_quat_to_matrix(s.q, R);
         ipe_force_loads(&b, &f, &s, R, &l1);
         ipe_state s2 = s;
-        for (int i = 0; i < 3; ++i)
-        {
+        for (int i = 0; i < 3; ++i) {
             s2.v[i] += urand();
             s2.x[i] += 1e-4 * urand();
         }
         ipe_force_loads(&b, &f, &s2, R, &l2);
-        for (int i = 0; i < 3; ++i)
-        {
+        for (int i = 0; i < 3; ++i) {
             assert_true(l1.jeffery[i] == l2.jeffery[i]);
         }
         double rC[3], F[3], Fbd[3], a[3], c[3];
         ipe_mtv3(R, b.rC_b, rC);
-        for (int i = 0; i < 3; ++i)
-        {
+        for (int i = 0; i < 3; ++i) {
             F[i] = l1.drag[i] + l1.buoyancy[i] + l1.gravity[i];
             Fbd[i] = l1.drag[i] + l1.buoyancy[i];
         }
         ipe_cross3(rC, F, a);
         ipe_cross3(rC, Fbd, c);
-        for (int i = 0; i < 3; ++i)
-        {
+        for (int i = 0; i < 3; ++i) {
             const double TC1 = l1.jeffery[i] + l1.T_grav_G[i] - a[i];
             const double TC2 = l1.jeffery[i] - c[i];
             assert_true(fabs(TC1 - TC2) < 1e-12 * (norm3(l1.jeffery) + norm3(l1.T_grav_G)));
@@ -350,8 +320,7 @@ static void test_A2_vacuum_loads(void **state)
     ipe_loads ld;
     ipe_quat_to_matrix(s.q, R);
     ipe_force_loads(&b, &f, &s, R, &ld);
-    for (int i = 0; i < 3; ++i)
-    {
+    for (int i = 0; i < 3; ++i) {
         assert_true(ld.drag[i] == 0.0 && ld.jeffery[i] == 0.0 && ld.buoyancy[i] == 0.0);
         assert_true(ld.gravity[i] == b.m * f.g[i]);
     }
@@ -405,8 +374,7 @@ static void test_eq37_barycentre_velocity(void **state)
     const double h = 1e-6;
     ipe_state sp = s, sm = s;
     double thp[3], thm[3], xp[3], xm[3];
-    for (int i = 0; i < 3; ++i)
-    {
+    for (int i = 0; i < 3; ++i) {
         assert_true(fabs(xC[i] - (s.x[i] + rC[i])) < 1e-20);
         thp[i] = h * s.w[i], thm[i] = -h * s.w[i];
         sp.x[i] += h * s.v[i], sm.x[i] -= h * s.v[i];
@@ -415,8 +383,7 @@ static void test_eq37_barycentre_velocity(void **state)
     ipe_quat_rotate(sm.q, thm);
     ipe_state_barycentre(&b, &sp, xp, NULL);
     ipe_state_barycentre(&b, &sm, xm, NULL);
-    for (int i = 0; i < 3; ++i)
-    {
+    for (int i = 0; i < 3; ++i) {
         assert_true(fabs((xp[i] - xm[i]) / (2.0 * h) - vC[i]) < 1e-8 * norm3(vC));
     }
 }

@@ -27,8 +27,7 @@ static double urand(void)
 
 static void random_quat(double q[4])
 {
-    for (int i = 0; i < 4; ++i)
-    {
+    for (int i = 0; i < 4; ++i) {
         q[i] = urand();
     }
     assert_int_equal(ipe_quat_normalise(q), 0);
@@ -37,10 +36,8 @@ static void random_quat(double q[4])
 /* C = A B, 3x3 row-major. */
 static void mm3(const double A[9], const double B[9], double C[9])
 {
-    for (int i = 0; i < 3; ++i)
-    {
-        for (int j = 0; j < 3; ++j)
-        {
+    for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j) {
             C[3 * i + j] = A[3 * i] * B[j] + A[3 * i + 1] * B[3 + j] + A[3 * i + 2] * B[6 + j];
         }
     }
@@ -58,8 +55,7 @@ static void test_eq10_example(void **state)
     const double h = sqrt(0.5);
     assert_true(fabs(e1[0] - h) < 1e-15 && fabs(e1[1] + h) < 1e-15 && fabs(e1[2]) < 1e-15);
     assert_true(fabs(R[0] - h) < 1e-15);
-    for (int i = 0; i < 3; ++i)
-    {
+    for (int i = 0; i < 3; ++i) {
         assert_true(e1[i] == R[i]); /* axis1 is row 0 of R */
     }
 }
@@ -68,15 +64,12 @@ static void test_eq10_example(void **state)
 static void test_eq11_orthogonal_det1(void **state)
 {
     (void)state;
-    for (int n = 0; n < 1000; ++n)
-    {
+    for (int n = 0; n < 1000; ++n) {
         double q[4], R[9];
         random_quat(q);
         ipe_quat_to_matrix(q, R);
-        for (int i = 0; i < 3; ++i)
-        {
-            for (int j = 0; j < 3; ++j)
-            {
+        for (int i = 0; i < 3; ++i) {
+            for (int j = 0; j < 3; ++j) {
                 const double d = ipe_dot3(R + 3 * i, R + 3 * j) - (i == j ? 1.0 : 0.0);
                 assert_true(fabs(d) < 4e-15);
             }
@@ -92,8 +85,7 @@ static void test_eq11_orthogonal_det1(void **state)
 static void test_eq10_eq11_vs_zxz_product(void **state)
 {
     (void)state;
-    for (int n = 0; n < 200; ++n)
-    {
+    for (int n = 0; n < 200; ++n) {
         const double p1 = M_PI * urand(), p2 = M_PI * urand(), p3 = M_PI * urand();
         const double Z1[9] = {cos(p1), -sin(p1), 0, sin(p1), cos(p1), 0, 0, 0, 1};
         const double X2[9] = {1, 0, 0, 0, cos(p2), -sin(p2), 0, sin(p2), cos(p2)};
@@ -103,10 +95,8 @@ static void test_eq10_eq11_vs_zxz_product(void **state)
         mm3(T, Z3, Rot);
         ipe_quat_from_euler(p1, p2, p3, q);
         ipe_quat_to_matrix(q, R);
-        for (int i = 0; i < 3; ++i)
-        {
-            for (int j = 0; j < 3; ++j)
-            {
+        for (int i = 0; i < 3; ++i) {
+            for (int j = 0; j < 3; ++j) {
                 assert_true(fabs(R[3 * i + j] - Rot[3 * j + i]) < 1e-15);
             }
         }
@@ -118,8 +108,7 @@ static void test_eq10_eq11_vs_zxz_product(void **state)
 static void test_conv_R_vs_sandwich_product(void **state)
 {
     (void)state;
-    for (int n = 0; n < 200; ++n)
-    {
+    for (int n = 0; n < 200; ++n) {
         double q[4], R[9], ab[4] = {0.0, urand(), urand(), urand()}, t[4], r[4], a[3];
         random_quat(q);
         ipe_quat_to_matrix(q, R);
@@ -128,21 +117,18 @@ static void test_conv_R_vs_sandwich_product(void **state)
         ipe_quat_mul(t, qc, r);
         ipe_mtv3(R, ab + 1, a);
         assert_true(fabs(r[0]) < 1e-15);
-        for (int i = 0; i < 3; ++i)
-        {
+        for (int i = 0; i < 3; ++i) {
             assert_true(fabs(r[1 + i] - a[i]) < 1e-15);
         }
     }
     /* Non-unit q: the matrix is that of q/|q|. */
     double q[4] = {0.3, -0.4, 1.2, 0.7}, R1[9], R2[9];
     ipe_quat_to_matrix(q, R1);
-    for (int i = 0; i < 4; ++i)
-    {
+    for (int i = 0; i < 4; ++i) {
         q[i] *= 3.7;
     }
     ipe_quat_to_matrix(q, R2);
-    for (int i = 0; i < 9; ++i)
-    {
+    for (int i = 0; i < 9; ++i) {
         assert_true(fabs(R1[i] - R2[i]) < 1e-15);
     }
 }
@@ -153,14 +139,11 @@ static void test_exp_log_roundtrip(void **state)
 {
     (void)state;
     const double scales[5] = {1e-12, 1e-6, 1e-3, 1.0, 3.1};
-    for (int k = 0; k < 5; ++k)
-    {
-        for (int n = 0; n < 200; ++n)
-        {
+    for (int k = 0; k < 5; ++k) {
+        for (int n = 0; n < 200; ++n) {
             double th[3] = {urand(), urand(), urand()};
             const double s = scales[k] / sqrt(ipe_dot3(th, th));
-            for (int i = 0; i < 3; ++i)
-            {
+            for (int i = 0; i < 3; ++i) {
                 th[i] *= s;
             }
             double q[4], th2[3];
@@ -169,27 +152,23 @@ static void test_exp_log_roundtrip(void **state)
             /* independent: (cos(t/2), sin(t/2) n) */
             const double t = scales[k];
             assert_true(fabs(q[0] - cos(0.5 * t)) < 1e-15);
-            for (int i = 0; i < 3; ++i)
-            {
+            for (int i = 0; i < 3; ++i) {
                 assert_true(fabs(q[1 + i] - sin(0.5 * t) * th[i] / t) < 1e-15);
             }
             ipe_quat_log(q, th2);
-            for (int i = 0; i < 3; ++i)
-            {
+            for (int i = 0; i < 3; ++i) {
                 assert_true(fabs(th2[i] - th[i]) < 1e-15 * (1.0 + t) + 1e-16 * t);
             }
         }
     }
-    for (int n = 0; n < 200; ++n)
-    {
+    for (int n = 0; n < 200; ++n) {
         double q[4], th[3], q2[4];
         random_quat(q);
         ipe_quat_log(q, th);
         assert_true(sqrt(ipe_dot3(th, th)) <= M_PI + 1e-15);
         ipe_quat_exp(th, q2);
         const double sg = q[0] * q2[0] < 0.0 ? -1.0 : 1.0;
-        for (int i = 0; i < 4; ++i)
-        {
+        for (int i = 0; i < 4; ++i) {
             assert_true(fabs(sg * q2[i] - q[i]) < 1e-15);
         }
     }
@@ -205,15 +184,13 @@ static void test_exp_log_roundtrip(void **state)
 static void test_eq12_rate_vs_finite_difference(void **state)
 {
     (void)state;
-    for (int n = 0; n < 100; ++n)
-    {
+    for (int n = 0; n < 100; ++n) {
         double q[4], w[3] = {100.0 * urand(), 100.0 * urand(), 100.0 * urand()}, dq[4];
         random_quat(q);
         ipe_quat_rate(q, w, dq);
         const double h = 1e-6;
         double qp[4], qm[4], thp[3], thm[3];
-        for (int i = 0; i < 3; ++i)
-        {
+        for (int i = 0; i < 3; ++i) {
             thp[i] = h * w[i];
             thm[i] = -h * w[i];
         }
@@ -221,8 +198,7 @@ static void test_eq12_rate_vs_finite_difference(void **state)
         memcpy(qm, q, sizeof qm);
         ipe_quat_rotate(qp, thp);
         ipe_quat_rotate(qm, thm);
-        for (int i = 0; i < 4; ++i)
-        {
+        for (int i = 0; i < 4; ++i) {
             const double fd = (qp[i] - qm[i]) / (2.0 * h);
             assert_true(fabs(fd - dq[i]) < 3e-7); /* h^2/6 |w/2|^3 + rounding */
         }
@@ -233,8 +209,7 @@ static void test_eq12_rate_vs_finite_difference(void **state)
                                0.5 * (q[0] * wb[0] - q[3] * wb[1] + q[2] * wb[2]),
                                0.5 * (q[3] * wb[0] + q[0] * wb[1] - q[1] * wb[2]),
                                0.5 * (-q[2] * wb[0] + q[1] * wb[1] + q[0] * wb[2])};
-        for (int i = 0; i < 4; ++i)
-        {
+        for (int i = 0; i < 4; ++i) {
             assert_true(fabs(e12[i] - dq[i]) < 1e-13);
         }
     }
@@ -247,8 +222,7 @@ static void test_rotate_norm_drift_1e6(void **state)
     (void)state;
     double q[4] = {1.0, 0.0, 0.0, 0.0};
     double worst = 0.0;
-    for (long n = 0; n < 1000000; ++n)
-    {
+    for (long n = 0; n < 1000000; ++n) {
         const double th[3] = {1.8 * urand(), 1.8 * urand(), 1.8 * urand()};
         ipe_quat_rotate(q, th);
         const double e = fabs(sqrt(q[0] * q[0] + ipe_dot3(q + 1, q + 1)) - 1.0);

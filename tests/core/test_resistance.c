@@ -24,8 +24,7 @@ static void ellipsoid_integrals(double lambda, double *chi, double *A1, double *
 {
     const double h = 0.05, l2 = lambda * lambda;
     double s0 = 0.0, s1 = 0.0, s2 = 0.0;
-    for (int k = 0; k <= 2900; ++k)
-    {
+    for (int k = 0; k <= 2900; ++k) {
         const double t = exp(-45.0 + k * h);
         const double w = (k == 0 || k == 2900 ? 0.5 : 1.0) * h * t; /* dt = t dy */
         const double D = (1.0 + t) * sqrt(l2 + t);
@@ -41,8 +40,7 @@ static void ellipsoid_integrals(double lambda, double *chi, double *A1, double *
 /* Oberbeck: F_i = 16 pi mu U_i / (chi + a_i^2 A_i) (dimensional integrals), so with a3 = 1
  * K_i = 16 / (chi + a_i^2 A_i); alpha0 = a1 a2 a3 A2 and gamma0 = a1 a2 a3 A1 (2/3 for a
  * sphere: int_0^inf dt/(1 + t)^{5/2} = 2/3). */
-static void by_quadrature(double lambda, double *K11, double *K22, double *alpha0,
-                          double *gamma0)
+static void by_quadrature(double lambda, double *K11, double *K22, double *alpha0, double *gamma0)
 {
     double chi, A1, A2;
     ellipsoid_integrals(lambda, &chi, &A1, &A2);
@@ -69,8 +67,7 @@ static void test_A1_sphere_limits(void **state)
     assert_true(rel(a0, 2.0 / 3.0) < 1e-15 && rel(g0, 2.0 / 3.0) < 1e-15);
     const double a = 0.37e-6;
     ipe_resistance_rotation(1.0, a, cr, &cs);
-    for (int i = 0; i < 3; ++i)
-    {
+    for (int i = 0; i < 3; ++i) {
         assert_true(rel(cr[i], 8.0 * M_PI * a * a * a) < 1e-15);
     }
     assert_true(cs == 0.0);
@@ -84,11 +81,9 @@ static void test_A1_sphere_limits(void **state)
 static void test_appA_vs_quadrature(void **state)
 {
     (void)state;
-    const double lams[] = {1.0 + 1e-9, 1.0 + 1e-6, 1.001, 1.01, 1.05, 1.1, 1.15, 1.16,
-                           1.3,        1.5,        2.0,   3.0,  6.0,  12.0, 14.0, 20.0,
-                           25.0,       100.0,      1e3};
-    for (size_t i = 0; i < sizeof lams / sizeof lams[0]; ++i)
-    {
+    const double lams[] = {1.0 + 1e-9, 1.0 + 1e-6, 1.001, 1.01, 1.05, 1.1,  1.15, 1.16,  1.3, 1.5,
+                           2.0,        3.0,        6.0,   12.0, 14.0, 20.0, 25.0, 100.0, 1e3};
+    for (size_t i = 0; i < sizeof lams / sizeof lams[0]; ++i) {
         double K11, K22, a0, g0, qK11, qK22, qa0, qg0;
         ipe_resistance_translation(lams[i], &K11, &K22);
         ipe_resistance_jeffery_integrals(lams[i], &a0, &g0);
@@ -105,8 +100,7 @@ static void test_appA_vs_quadrature(void **state)
 static void test_alpha0_gamma0_identity(void **state)
 {
     (void)state;
-    for (double l = 1.0; l < 50.0; l *= 1.01)
-    {
+    for (double l = 1.0; l < 50.0; l *= 1.01) {
         double a0, g0;
         ipe_resistance_jeffery_integrals(l, &a0, &g0);
         assert_true(fabs(2.0 * a0 + g0 - 2.0) < 4e-15);
@@ -130,8 +124,7 @@ static void test_series_switch_continuity(void **state)
     assert_true(rel(a0a, a0b) < 5e-15 && rel(g0a, g0b) < 5e-15);
 
     double pK11 = 0.0, pK22 = 0.0, pa0 = 0.0, pg0 = 10.0;
-    for (int k = -500; k <= 500; ++k)
-    {
+    for (int k = -500; k <= 500; ++k) {
         const double l = ls * (1.0 + 1e-5 * k);
         double K11, K22, a0, g0;
         ipe_resistance_translation(l, &K11, &K22);
@@ -149,8 +142,7 @@ static void test_eq47_rotation_vs_jeffery_general(void **state)
     (void)state;
     const double lams[] = {1.02, 1.2, 3.0, 6.0, 20.0};
     const double a3 = 0.25e-6;
-    for (size_t i = 0; i < sizeof lams / sizeof lams[0]; ++i)
-    {
+    for (size_t i = 0; i < sizeof lams / sizeof lams[0]; ++i) {
         const double l = lams[i];
         double chi, A1, A2, cr[3], cs;
         ellipsoid_integrals(l, &chi, &A1, &A2);
@@ -158,7 +150,8 @@ static void test_eq47_rotation_vs_jeffery_general(void **state)
         const double A1d = A1 / (a3 * a3 * a3), A2d = A2 / (a3 * a3 * a3);
         const double a1 = l * a3;
         const double c0 = 16.0 * M_PI * (2.0 * a3 * a3) / (3.0 * (2.0 * a3 * a3 * A2d));
-        const double c1 = 16.0 * M_PI * (a1 * a1 + a3 * a3) / (3.0 * (a1 * a1 * A1d + a3 * a3 * A2d));
+        const double c1 =
+            16.0 * M_PI * (a1 * a1 + a3 * a3) / (3.0 * (a1 * a1 * A1d + a3 * a3 * A2d));
         ipe_resistance_rotation(l, a3, cr, &cs);
         assert_true(rel(cr[0], c0) < 2e-14);
         assert_true(rel(cr[1], c1) < 2e-14 && cr[2] == cr[1]);
@@ -174,13 +167,11 @@ static void test_A3_jeffery_rate(void **state)
 {
     (void)state;
     const double gd = 726.0, lams[] = {1.0, 1.1, 6.0, 20.0};
-    for (size_t i = 0; i < sizeof lams / sizeof lams[0]; ++i)
-    {
+    for (size_t i = 0; i < sizeof lams / sizeof lams[0]; ++i) {
         const double l = lams[i];
         double cr[3], cs;
         ipe_resistance_rotation(l, 1e-7, cr, &cs);
-        for (int k = 0; k < 36; ++k)
-        {
+        for (int k = 0; k < 36; ++k) {
             const double phi = k * M_PI / 18.0;
             const double rate = -0.5 * gd - cs * 0.5 * gd * cos(2.0 * phi) / cr[2];
             const double s = sin(phi), c = cos(phi);
