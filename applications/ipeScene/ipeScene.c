@@ -111,7 +111,7 @@ static void cfg_default(cfg *c)
     c->t_end = 1.0;
     c->dt_out = -1.0;
     c->n_out = 1000;
-    c->wall = IPE_WALL_SURFACE;
+    c->wall = IPE_WALL_CENTRE;
     c->stop_at_wall = 1;
     c->align_deg = 1.0;
     c->n_flip[1] = 1.0;
@@ -136,7 +136,7 @@ static const opt_doc opts[] = {
      "L_ij = du_i/dx_j, 9 values row-major (default: simple shear with --shear-rate)"},
     {"pipe-diameter", "D", "m", "4.2e-3", "Poiseuille pipe diameter"},
     {"pipe-velocity", "U", "m/s", "0.485", "Poiseuille mean (bulk) velocity"},
-    {"wall", "MODE", "-", "surface", "pipe wall contact: none | centre (G reaches the wall) | "
+    {"wall", "MODE", "-", "centre", "pipe wall contact: none | centre (G reaches the wall) | "
      "surface (the ellipsoid touches it, interception)"},
     {"no-stop-at-wall", "", "-", "off", "record the wall contact but go on to --t-end"},
     {"rho-f", "RHO", "kg/m^3", "1.208", "fluid density (air, MODEL §6)"},
@@ -959,6 +959,10 @@ static int setup_study(const char *name, cfg *c, sweep_var *sv, int *nsv)
         c->t_end = 10.0;
         c->n_out = 0;
         c->dt_out = 0.0;
+        c->wall = IPE_WALL_CENTRE; /* the paper's 3788 / 4846 d_eq (CASES §D) */
+        c->rtol = 1e-5; /* converged to 0.01 d_eq in x_hat1 at the wall */
+        c->atol_x = 1e-5 * c->a3;
+        c->atol_th = 1e-5;
         parse_sweep("mhat_fixed=0,0.025,0.05,0.1", &sv[(*nsv)++]);
         return 0;
     }

@@ -436,7 +436,7 @@ static void pipe_runs(ipe_init_mode v_mode, double x_wall[3], double t_wall[3], 
     r.phi1 = -90.0;
     r.v_mode = v_mode;
     r.wall = IPE_WALL_CENTRE;
-    r.rtol = 1e-6;
+    r.rtol = 1e-5; /* x_hat1 at the wall converged to 0.01 d_eq */
     r.t_end = 10.0;
     for (int k = 0; k < 3; ++k)
     {
