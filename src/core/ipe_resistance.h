@@ -8,9 +8,10 @@
  *   T'1 = mu C/alpha0 (Omega'1 - w'1)
  *   T'2 = mu C/(alpha0 + lambda^2 gamma0) [(1 - lambda^2) d'13 + (1 + lambda^2)(Omega'2 - w'2)]
  *   T'3 = mu C/(alpha0 + lambda^2 gamma0) [(lambda^2 - 1) d'12 + (1 + lambda^2)(Omega'3 - w'3)]
- * All functions take lambda >= 1. At and near lambda = 1 the closed forms are 0/0; there the
- * functions switch to Taylor series in (lambda - 1), so every value is smooth in lambda and
- * tends to the sphere limits K = 6, alpha0 = gamma0 = 2/3.
+ * All functions take lambda >= 1. At and near lambda = 1 the closed forms are 0/0; below
+ * lambda = 2/sqrt(3) the functions switch to convergent power series in x^2 = 1 - 1/lambda^2
+ * (analytic in lambda - 1; see ipe_resistance.c), so every value is smooth in lambda to
+ * rounding and tends to the sphere limits K = 6, alpha0 = gamma0 = 2/3.
  */
 #ifndef IPE_RESISTANCE_H
 #define IPE_RESISTANCE_H
