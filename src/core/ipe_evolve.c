@@ -137,10 +137,12 @@ int ipe_evolve_step(const ipe_control *c, const ipe_body *b, const ipe_fluid *f,
         trial = c->h_max;
     }
     const double wanted = trial; /* the step the controller asked for */
-    if (trial > h_left)
+    const int clipped = trial > h_left;
+    if (clipped)
     {
         trial = h_left;
     }
+    int rejected = 0;
     const int adaptive = t->err_order > 0 && c->h_fixed <= 0.0;
     ipe_state s1;
     ipe_error e;
@@ -167,7 +169,7 @@ int ipe_evolve_step(const ipe_control *c, const ipe_body *b, const ipe_fluid *f,
             double fac = err > 0.0 ? 0.9 * pow(err, expo) : 5.0;
             fac = fac > 5.0 ? 5.0 : fac;
             double next = trial * fac;
-            if (trial < wanted && next < wanted)
+            if (clipped && !rejected && next < wanted)
             {
                 next = wanted; /* a step cut to the interval's end says nothing of h */
             }
@@ -181,6 +183,7 @@ int ipe_evolve_step(const ipe_control *c, const ipe_body *b, const ipe_fluid *f,
         {
             ++cnt->rejects;
         }
+        rejected = 1;
         double fac = isfinite(err) ? 0.9 * pow(err, expo) : 0.2;
         fac = fac < 0.2 ? 0.2 : fac;
         trial *= fac;

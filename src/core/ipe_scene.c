@@ -428,8 +428,6 @@ static int advance(const run_ctx *r, double t, double tau, ipe_state *s, int loc
             return st;
         if (!(h_taken > 0.0))
             return IPE_ESTEP;
-        if (d.rejects > 0 && h > h_taken)
-            h = h_taken; /* see ipe_scene_run */
         done += h_taken;
         if (left - h_taken <= 1e-13 * tau)
             break;
@@ -617,7 +615,7 @@ int ipe_scene_run(const ipe_scene *sc, const ipe_body *b, const ipe_control *c,
         ipe_fluid f;
         ipe_state sstart = s, snew;
         ipe_counters d = {0, 0, 0};
-        double tstart = t, h_left, h_in, h_taken = 0.0, cap, gnew[EV_N];
+        double tstart = t, h_left, h_taken = 0.0, cap, gnew[EV_N];
         double te[EV_N];
         ipe_state se[EV_N];
         int hit[EV_N], output_hit = 0;
@@ -632,7 +630,6 @@ int ipe_scene_run(const ipe_scene *sc, const ipe_body *b, const ipe_control *c,
         cap = active[EV_FLIP] ? rotation_cap(&r, &s, &f) : HUGE_VAL;
         if (cap < h_left)
             h_left = cap;
-        h_in = h;
         snew = s;
         st = ipe_evolve_step(c, b, &f, h_left, &h, &h_taken, &snew, &d);
         counters_add(&res->cnt, &d);
@@ -647,13 +644,6 @@ int ipe_scene_run(const ipe_scene *sc, const ipe_body *b, const ipe_control *c,
             SET_MSG("scene run: zero step at t = %g s", t);
             break;
         }
-        /* a step cut short by the output time or the cap should not shrink the next one */
-        if (h_taken >= h_left * (1.0 - 1e-12) && h_in > h_left && h < h_in)
-            h = h_in;
-        /* after rejections, restart from the step that passed: ipe_evolve_step may return
-         * the pre-rejection trial as the next step, which is then rejected again */
-        if (d.rejects > 0 && h > h_taken)
-            h = h_taken;
         if (t_next_out - (t + h_taken) <= 1e-12 * o->t_end)
         {
             t = t_next_out;
