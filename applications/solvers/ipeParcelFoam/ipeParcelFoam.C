@@ -1,0 +1,70 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | ipe: inhomogeneous prolate ellipsoids for OpenFOAM
+   \\    /   O peration     |
+    \\  /    A nd           | SPDX-License-Identifier: GPL-3.0-or-later
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+Application
+    ipeParcelFoam
+
+Group
+    grpLagrangianSolvers
+
+Description
+    Tracks a cloud of inhomogeneous prolate ellipsoids (basicEllipsoidCloud)
+    on a frozen incompressible flow field with its own time step, as
+    uncoupledKinematicParcelFoam does for kinematic parcels.
+
+    Reads U from the start time, nu and rhoInf from
+    constant/transportProperties, gravity from constant/g and the cloud from
+    constant/<cloud>Properties.
+
+Usage
+    \b ipeParcelFoam [OPTION]
+
+      - \par -cloud \<name\>
+        Cloud name (default ipeCloud)
+
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "basicEllipsoidCloud.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Track a cloud of inhomogeneous prolate ellipsoids on a frozen"
+        " incompressible flow field"
+    );
+    argList::addOption("cloud", "name", "Cloud name (default: ipeCloud)");
+
+    #include "setRootCase.H"
+    #include "createTime.H"
+    #include "createMesh.H"
+    #include "createFields.H"
+
+    Info<< "\nStarting time loop\n" << endl;
+
+    while (runTime.loop())
+    {
+        Info<< "Time = " << runTime.timeName() << nl << endl;
+
+        Info<< "Evolving " << cloud.name() << endl;
+        cloud.evolve();
+
+        runTime.write();
+
+        runTime.printExecutionTime(Info);
+    }
+
+    Info<< "End\n" << endl;
+
+    return 0;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,602 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | ipe: inhomogeneous prolate ellipsoids for OpenFOAM
+   \\    /   O peration     |
+    \\  /    A nd           | SPDX-License-Identifier: GPL-3.0-or-later
+     \\/     M anipulation  |
+\*---------------------------------------------------------------------------*/
+
+#include "EllipsoidCloud.H"
+#include "fvcGrad.H"
+#include "ipeCoreStatus.H"
+#include "ipe_quat.h"
+#include "ipe_random.h"
+#include "ipe_scales.h"
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+template<class CloudType>
+void Foam::EllipsoidCloud<CloudType>::readSettings()
+{
+    ipeParticleType::checkKeys
+    (
+        ipeDict_,
+        {
+            "types", "integration", "releaseEveryType", "initialOrientation",
+            "eulerAngles", "initialVelocity", "initialAngularVelocity", "seed",
+            "maxAge", "interception", "autoModelTolerance"
+        }
+    );
+
+    const dictionary& integ = ipeDict_.subOrEmptyDict("integration");
+    ipeParticleType::checkKeys
+    (
+        integ,
+        {
+            "method", "model", "rtol", "atolPositionBySemiAxis", "atolAngle",
+            "maxSubStep", "fixedSubStep"
+        }
+    );
+
+    const dictionary& typesDict = ipeDict_.subDict("types");
+    for (const entry& e : typesDict)
+    {
+        if (!e.isDict())
+        {
+            FatalIOErrorInFunction(typesDict)
+                << "Entry '" << e.keyword() << "' in " << typesDict.name()
+                << " is not a particle-type dictionary" << exit(FatalIOError);
+        }
+        types_.append(new ipeParticleType(e.dict(), integ));
+    }
+    if (types_.empty())
+    {
+        FatalIOErrorInFunction(typesDict)
+            << "No particle types in " << typesDict.name() << exit(FatalIOError);
+    }
+    autoModel_ =
+        boolList(types_.size(), integ.getOrDefault<word>("model", "") == "auto");
+
+    autoTolerance_ = ipeDict_.getOrDefault<scalar>("autoModelTolerance", 0.01);
+    releaseEveryType_ = ipeDict_.getOrDefault<bool>("releaseEveryType", true);
+    if (!releaseEveryType_ && types_.size() > 1)
+    {
+        FatalIOErrorInFunction(ipeDict_)
+            << "releaseEveryType is off but " << types_.size()
+            << " particle types are defined in " << typesDict.name()
+            << ": with several types every injected parcel is released once"
+            << " per type" << exit(FatalIOError);
+    }
+
+    const word orient(ipeDict_.getOrDefault<word>("initialOrientation", "random"));
+    if (orient == "random")
+    {
+        randomOrientation_ = true;
+    }
+    else if (orient == "fixed")
+    {
+        randomOrientation_ = false;
+        eulerAngles_ = ipeDict_.get<vector>("eulerAngles")*constant::mathematical::pi/180;
+    }
+    else
+    {
+        FatalIOErrorInFunction(ipeDict_)
+            << "Entry 'initialOrientation' in " << ipeDict_.name() << ": '"
+            << orient << "' is neither random nor fixed" << exit(FatalIOError);
+    }
+
+    const auto zeroOrFluid = [this](const word& key)
+    {
+        const word v(ipeDict_.getOrDefault<word>(key, "zero"));
+        if (v != "zero" && v != "fluid")
+        {
+            FatalIOErrorInFunction(ipeDict_)
+                << "Entry '" << key << "' in " << ipeDict_.name() << ": '" << v
+                << "' is neither zero nor fluid" << exit(FatalIOError);
+        }
+        return v == "fluid";
+    };
+    velocityFromFluid_ = zeroOrFluid("initialVelocity");
+    omegaFromFluid_ = zeroOrFluid("initialAngularVelocity");
+
+    seed_ = ipeDict_.getOrDefault<label>("seed", 1);
+    maxAge_ = ipeDict_.getOrDefault<scalar>("maxAge", 0);
+    if (maxAge_ < 0)
+    {
+        FatalIOErrorInFunction(ipeDict_)
+            << "Entry 'maxAge' in " << ipeDict_.name() << " = " << maxAge_
+            << " must be >= 0 (0: never removed)" << exit(FatalIOError);
+    }
+    interception_ = ipeDict_.getOrDefault<bool>("interception", true);
+
+    Info<< "ipe cloud " << this->name() << ": " << types_.size()
+        << " particle type(s)" << nl;
+    for (const ipeParticleType& t : types_)
+    {
+        const ipe_body& b = t.body();
+        Info<< "    " << t.name() << ": lambda " << b.lambda << ", dEq " << b.d_eq
+            << " m, rho_p " << b.rho_p << " kg/m3, |rC| "
+            << Foam::sqrt(sqr(b.rC_b[0]) + sqr(b.rC_b[1]) + sqr(b.rC_b[2]))
+            << " m, model "
+            << (autoModel_[0] ? "auto" : ipe_model_name(t.control().model))
+            << ", method "
+            << (t.control().step ? t.control().step->name : "dopri5")
+            << ", rtol " << t.control().rtol << nl;
+    }
+    Info<< "    releaseEveryType " << releaseEveryType_
+        << ", initialOrientation " << orient
+        << ", initialVelocity " << (velocityFromFluid_ ? "fluid" : "zero")
+        << ", initialAngularVelocity " << (omegaFromFluid_ ? "fluid" : "zero")
+        << ", seed " << seed_ << ", maxAge " << maxAge_
+        << ", interception " << interception_ << nl << endl;
+}
+
+
+template<class CloudType>
+void Foam::EllipsoidCloud<CloudType>::checkInjectionModels() const
+{
+    const dictionary& inj =
+        this->subModelProperties().subDict("injectionModels");
+    for (const entry& e : inj)
+    {
+        if (!e.isDict())
+        {
+            continue;
+        }
+        const dictionary& d = e.dict();
+        const word basis(d.get<word>("parcelBasisType"));
+        if (basis != "fixed" || d.get<scalar>("nParticle") != 1)
+        {
+            FatalIOErrorInFunction(d)
+                << "Injection model '" << e.keyword() << "' in " << d.name()
+                << ": ipe tracks single particles; set parcelBasisType fixed"
+                << " and nParticle 1" << exit(FatalIOError);
+        }
+    }
+}
+
+
+template<class CloudType>
+void Foam::EllipsoidCloud<CloudType>::updateGradU()
+{
+    if (frozenFlow_ && gradU_.valid())
+    {
+        return;
+    }
+    gradU_.reset(new volTensorField("ipe:grad(U)", fvc::grad(this->U())));
+}
+
+
+template<class CloudType>
+void Foam::EllipsoidCloud<CloudType>::selectModels()
+{
+    if (!autoModel_[0])
+    {
+        return;
+    }
+    // The fastest fluid time scale a particle meets: 1/max|grad U|
+    const scalar gMaxGrad = gMax(mag(gradU_().primitiveField())());
+    const scalar tFluid = 1/max(gMaxGrad, VSMALL);
+    ipe_fluid f = {};
+    f.mu = gAverage(this->mu().primitiveField());
+    f.rho = gAverage(this->rho().primitiveField());
+    forAll(types_, i)
+    {
+        ipe_model model;
+        double err = 0;
+        char msg[IPE_MSG_LEN] = "";
+        ipeCheckIO
+        (
+            ipe_scales_select_model
+            (
+                &types_[i].body(), &f, tFluid, autoTolerance_, &model, &err
+            ),
+            msg,
+            ipeDict_,
+            "autoModelTolerance"
+        );
+        types_[i].setModel(model);
+        Info<< "ipe: type " << types_[i].name() << ": tau_max/t_fluid = " << err
+            << " (t_fluid = 1/max|grad U| = " << tFluid << " s, tolerance "
+            << autoTolerance_ << "): model " << ipe_model_name(model) << endl;
+    }
+}
+
+
+template<class CloudType>
+void Foam::EllipsoidCloud<CloudType>::readCounts()
+{
+    const label nt = types_.size();
+    const label np = this->mesh().boundaryMesh().size();
+    injected0_.setSize(nt, 0);
+    escaped0_.setSize(nt, 0);
+    removed0_.setSize(nt, 0);
+    escapedOnPatch0_.setSize(np, 0);
+    injected_.setSize(nt, 0);
+    escaped_.setSize(nt, 0);
+    removed_.setSize(nt, 0);
+    escapedOnPatch_.setSize(np, 0);
+
+    const dictionary& d = this->outputProperties().subOrEmptyDict("ipe");
+    const auto readList = [&d](const word& key, const wordList& names, labelList& l)
+    {
+        const dictionary& s = d.subOrEmptyDict(key);
+        forAll(names, i)
+        {
+            l[i] = s.getOrDefault<label>(names[i], 0);
+        }
+    };
+    wordList typeNames(nt);
+    forAll(types_, i)
+    {
+        typeNames[i] = types_[i].name();
+    }
+    readList("injected", typeNames, injected0_);
+    readList("escaped", typeNames, escaped0_);
+    readList("removed", typeNames, removed0_);
+    readList("escapedOnPatch", this->mesh().boundaryMesh().names(), escapedOnPatch0_);
+}
+
+
+template<class CloudType>
+Foam::labelList Foam::EllipsoidCloud<CloudType>::total
+(
+    const labelList& base,
+    const labelList& local
+) const
+{
+    labelList t(local);
+    Pstream::listCombineGather(t, plusEqOp<label>());
+    Pstream::listCombineScatter(t);
+    forAll(t, i)
+    {
+        t[i] += base[i];
+    }
+    return t;
+}
+
+
+template<class CloudType>
+void Foam::EllipsoidCloud<CloudType>::writeCounts()
+{
+    dictionary& d = this->outputProperties().subDictOrAdd("ipe");
+    const auto writeList =
+        [&d](const word& key, const wordList& names, const labelList& l)
+    {
+        dictionary s;
+        forAll(names, i)
+        {
+            s.add(names[i], l[i]);
+        }
+        d.set(key, s);
+    };
+    wordList typeNames(types_.size());
+    forAll(types_, i)
+    {
+        typeNames[i] = types_[i].name();
+    }
+    writeList("injected", typeNames, total(injected0_, injected_));
+    writeList("escaped", typeNames, total(escaped0_, escaped_));
+    writeList("removed", typeNames, total(removed0_, removed_));
+    writeList
+    (
+        "escapedOnPatch",
+        this->mesh().boundaryMesh().names(),
+        total(escapedOnPatch0_, escapedOnPatch_)
+    );
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+template<class CloudType>
+Foam::EllipsoidCloud<CloudType>::EllipsoidCloud
+(
+    const word& cloudName,
+    const volScalarField& rho,
+    const volVectorField& U,
+    const volScalarField& mu,
+    const dimensionedVector& g,
+    const bool frozenFlow,
+    const bool readFields
+)
+:
+    CloudType(cloudName, rho, U, mu, g, false),
+    ipeDict_(this->particleProperties().subDict("ipe")),
+    types_(),
+    autoModel_(),
+    autoTolerance_(0.01),
+    releaseEveryType_(true),
+    randomOrientation_(true),
+    eulerAngles_(Zero),
+    velocityFromFluid_(false),
+    omegaFromFluid_(false),
+    seed_(1),
+    maxAge_(0),
+    interception_(true),
+    frozenFlow_(frozenFlow),
+    gradU_(),
+    wallSearch_(),
+    injecting_(nullptr),
+    work_{0, 0, 0}
+{
+    readSettings();
+    readCounts();
+    updateGradU();
+    selectModels();
+
+    if (this->solution().active())
+    {
+        checkInjectionModels();
+
+        if (interception_)
+        {
+            scalar reach = 0;
+            for (const ipeParticleType& t : types_)
+            {
+                reach = max(reach, t.body().a[0]);
+            }
+            wallSearch_.reset(new ipeWallSearch(this->mesh(), reach));
+            Info<< "ipe: interception search on " << wallSearch_().size()
+                << " wall triangles, reach " << reach << " m" << nl << endl;
+        }
+
+        if (readFields)
+        {
+            parcelType::readFields(*this);
+            this->deleteLostParticles();
+            for (const parcelType& p : *this)
+            {
+                if (p.ptype() < 0 || p.ptype() >= types_.size())
+                {
+                    FatalErrorInFunction
+                        << "Cloud " << this->name() << " read from time "
+                        << this->db().time().timeName() << ": a parcel of"
+                        << " particle type " << p.ptype() << " but "
+                        << this->particleProperties().name() << " defines "
+                        << types_.size() << " type(s)" << exit(FatalError);
+                }
+            }
+        }
+    }
+}
+
+
+template<class CloudType>
+Foam::EllipsoidCloud<CloudType>::EllipsoidCloud
+(
+    EllipsoidCloud<CloudType>& c,
+    const word& name
+)
+:
+    CloudType(c, name),
+    ipeDict_(c.ipeDict_),
+    types_(c.types_),
+    autoModel_(c.autoModel_),
+    autoTolerance_(c.autoTolerance_),
+    releaseEveryType_(c.releaseEveryType_),
+    randomOrientation_(c.randomOrientation_),
+    eulerAngles_(c.eulerAngles_),
+    velocityFromFluid_(c.velocityFromFluid_),
+    omegaFromFluid_(c.omegaFromFluid_),
+    seed_(c.seed_),
+    maxAge_(c.maxAge_),
+    interception_(c.interception_),
+    frozenFlow_(c.frozenFlow_),
+    gradU_(new volTensorField(c.gradU())),
+    wallSearch_(),
+    injecting_(nullptr),
+    injected0_(c.injected0_),
+    escaped0_(c.escaped0_),
+    removed0_(c.removed0_),
+    injected_(c.injected_),
+    escaped_(c.escaped_),
+    removed_(c.removed_),
+    escapedOnPatch0_(c.escapedOnPatch0_),
+    escapedOnPatch_(c.escapedOnPatch_),
+    work_(c.work_)
+{}
+
+
+template<class CloudType>
+Foam::EllipsoidCloud<CloudType>::EllipsoidCloud
+(
+    const fvMesh& mesh,
+    const word& name,
+    const EllipsoidCloud<CloudType>& c
+)
+:
+    CloudType(mesh, name, c),
+    ipeDict_(c.ipeDict_),
+    types_(c.types_),
+    autoModel_(c.autoModel_),
+    autoTolerance_(c.autoTolerance_),
+    releaseEveryType_(c.releaseEveryType_),
+    randomOrientation_(c.randomOrientation_),
+    eulerAngles_(c.eulerAngles_),
+    velocityFromFluid_(c.velocityFromFluid_),
+    omegaFromFluid_(c.omegaFromFluid_),
+    seed_(c.seed_),
+    maxAge_(c.maxAge_),
+    interception_(c.interception_),
+    frozenFlow_(c.frozenFlow_),
+    gradU_(),
+    wallSearch_(),
+    injecting_(nullptr),
+    work_{0, 0, 0}
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+template<class CloudType>
+void Foam::EllipsoidCloud<CloudType>::checkParcelProperties
+(
+    parcelType& parcel,
+    const scalar lagrangianDt,
+    const bool fullyDescribed
+)
+{
+    CloudType::checkParcelProperties(parcel, lagrangianDt, fullyDescribed);
+
+    double q[4];
+    if (randomOrientation_)
+    {
+        // A function of the position alone: the same on any decomposition
+        const vector x(parcel.position());
+        ipe_random_orientation(ipe_random_key(seed_, x.cdata()), q);
+    }
+    else
+    {
+        ipe_quat_from_euler(eulerAngles_.x(), eulerAngles_.y(), eulerAngles_.z(), q);
+    }
+
+    const auto setType = [this, &q](parcelType& p, const label k)
+    {
+        const ipe_body& b = types_[k].body();
+        p.ptype() = k;
+        p.d() = b.d_eq;
+        p.rho() = b.rho_p;
+        p.nParticle() = 1;
+        p.U() = Zero;
+        p.omega() = Zero;
+        p.fate() = parcelType::fNew; // velocities set on the first move
+        for (label i = 0; i < 4; ++i)
+        {
+            p.q()[i] = q[i];
+        }
+        ++injected_[k];
+    };
+
+    setType(parcel, 0);
+    injecting_ = &parcel;
+
+    if (releaseEveryType_)
+    {
+        for (label k = 1; k < types_.size(); ++k)
+        {
+            parcelType* copy = new parcelType(parcel);
+            copy->origId() = copy->getNewParticleID();
+            setType(*copy, k);
+            this->addParticle(copy);
+        }
+    }
+}
+
+
+template<class CloudType>
+void Foam::EllipsoidCloud<CloudType>::evolve()
+{
+    if (this->solution().canEvolve())
+    {
+        updateGradU();
+        if (this->solution().steadyState())
+        {
+            // Each steady-mode evolution tracks a fresh cloud to completion
+            // and is then undone (KinematicCloud::restoreState)
+            injected0_ = 0;
+            escaped0_ = 0;
+            removed0_ = 0;
+            escapedOnPatch0_ = 0;
+            injected_ = 0;
+            escaped_ = 0;
+            removed_ = 0;
+            escapedOnPatch_ = 0;
+        }
+        typename parcelType::trackingData td(*this);
+        this->solve(*this, td);
+    }
+}
+
+
+template<class CloudType>
+template<class TrackCloudType>
+void Foam::EllipsoidCloud<CloudType>::motion
+(
+    TrackCloudType& cloud,
+    typename parcelType::trackingData& td
+)
+{
+    injecting_ = nullptr;
+    CloudType::motion(cloud, td);
+}
+
+
+template<class CloudType>
+void Foam::EllipsoidCloud<CloudType>::info()
+{
+    CloudType::info();
+
+    const label nt = types_.size();
+    const label np = this->mesh().boundaryMesh().size();
+    labelList inFlight(nt, 0), impaction(nt, 0), interception(nt, 0);
+    labelList depositedOnPatch(np, 0);
+    for (const parcelType& p : *this)
+    {
+        switch (p.fate())
+        {
+            case parcelType::fImpaction:
+                ++impaction[p.ptype()];
+                ++depositedOnPatch[p.depositPatch()];
+                break;
+            case parcelType::fInterception:
+                ++interception[p.ptype()];
+                ++depositedOnPatch[p.depositPatch()];
+                break;
+            default:
+                ++inFlight[p.ptype()];
+        }
+    }
+    const labelList zt(nt, 0), zp(np, 0);
+    inFlight = total(zt, inFlight);
+    impaction = total(zt, impaction);
+    interception = total(zt, interception);
+    depositedOnPatch = total(zp, depositedOnPatch);
+    const labelList injected(total(injected0_, injected_));
+    const labelList escaped(total(escaped0_, escaped_));
+    const labelList removed(total(removed0_, removed_));
+    const labelList escapedOnPatch(total(escapedOnPatch0_, escapedOnPatch_));
+
+    Info<< "    ipe: injected = in flight + deposited (impaction + interception)"
+        << " + escaped + removed" << nl;
+    forAll(types_, i)
+    {
+        const label deposited = impaction[i] + interception[i];
+        Info<< "        " << types_[i].name() << ": " << injected[i] << " = "
+            << inFlight[i] << " + " << deposited << " (" << impaction[i] << " + "
+            << interception[i] << ") + " << escaped[i] << " + " << removed[i]
+            << nl;
+        if (injected[i] != inFlight[i] + deposited + escaped[i] + removed[i])
+        {
+            FatalErrorInFunction
+                << "Particle accounting violated for type " << types_[i].name()
+                << " of cloud " << this->name() << " at t = "
+                << this->db().time().timeName() << ": injected " << injected[i]
+                << " != in flight " << inFlight[i] << " + deposited " << deposited
+                << " + escaped " << escaped[i] << " + removed " << removed[i]
+                << ": " << injected[i] - (inFlight[i] + deposited + escaped[i] + removed[i])
+                << " parcel(s) lost" << exit(FatalError);
+        }
+    }
+    forAll(depositedOnPatch, patchi)
+    {
+        if (depositedOnPatch[patchi] || escapedOnPatch[patchi])
+        {
+            Info<< "        patch " << this->mesh().boundaryMesh()[patchi].name()
+                << ": deposited " << depositedOnPatch[patchi] << ", escaped "
+                << escapedOnPatch[patchi] << nl;
+        }
+    }
+    label work[3] = {label(work_.steps), label(work_.rhs), label(work_.rejects)};
+    for (label& w : work)
+    {
+        reduce(w, sumOp<label>());
+    }
+    Info<< "        integrator: " << work[0] << " sub-steps, " << work[1]
+        << " rhs evaluations, " << work[2] << " rejections" << nl;
+
+    writeCounts();
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,327 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | ipe: inhomogeneous prolate ellipsoids for OpenFOAM
+   \\    /   O peration     |
+    \\  /    A nd           | SPDX-License-Identifier: GPL-3.0-or-later
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+Class
+    Foam::EllipsoidCloud
+
+Description
+    Cloud layer for inhomogeneous prolate ellipsoids on top of KinematicCloud
+    (as MPPICCloud is): KinematicCloud keeps providing the injection models,
+    patch interaction, cloud function objects, parcel I/O, parallel transfer
+    and statistics users know; this layer adds
+
+    - the particle types, each validated once by the C core (ipeParticleType);
+    - grad(U), computed once per flow field, for the parcels' interpolation;
+    - initial orientation and velocities of injected parcels, and an option
+      to release every injected parcel once per type with identical initial
+      state;
+    - the wall search for interception (ipeWallSearch);
+    - the accounting: injected = in flight + deposited + escaped + removed,
+      per type, checked every step (FatalError if a parcel goes missing).
+
+    All physics is in the C core (src/core).
+
+Usage
+    In constant/<cloudName>Properties, beside KinematicCloud's
+    solution / constantProperties / subModels / cloudFunctions:
+    \verbatim
+    ipe
+    {
+        types
+        {
+            homogeneous { lambda 20; dEq 5e-6; rho 2400; }
+            heavyEnd
+            {
+                lambda 20; dEq 5e-6; rho 2400;
+                inclusion
+                {
+                    mode fixedMass; massRatio 0.05;
+                    dsByDeq 0.15; offsetBySemiAxes (0.8 0 0);
+                }
+            }
+        }
+        integration
+        {
+            method      etd2;       // etd2 | dopri5 | rk4
+            model       coupled;    // coupled | barycentre | decoupled
+                                    // | inertiaFree | auto
+            rtol        1e-3;
+        }
+        releaseEveryType        yes;
+        initialOrientation      random;     // random | fixed
+        // eulerAngles          (0 0 0);    // z-x-z [deg], with fixed
+        initialVelocity         zero;       // zero | fluid
+        initialAngularVelocity  zero;       // zero | fluid
+        seed                    1;
+        maxAge                  0.5;        // [s]; 0 = never removed
+        interception            yes;
+    }
+    \endverbatim
+
+    \table
+        Property        | Description                         | Required | Default
+        types           | particle types (ipeParticleType)    | yes      |
+        integration     | integrator settings                 | no       | etd2, coupled
+        releaseEveryType| one parcel per type per injection   | no       | yes
+        initialOrientation | random or fixed                  | no       | random
+        eulerAngles     | z-x-z Euler angles [deg] (fixed)    | fixed    |
+        initialVelocity | zero or fluid                       | no       | zero
+        initialAngularVelocity | zero or fluid (half vorticity) | no     | zero
+        seed            | key of the random orientations      | no       | 1
+        maxAge          | parcels older are removed [s]       | no       | 0 (never)
+        interception    | deposit when the surface touches    | no       | yes
+        autoModelTolerance | error bound of model auto        | no       | 0.01
+    \endtable
+
+    integration: method, model, rtol, atolPositionBySemiAxis (1e-3),
+    atolAngle [rad] (1e-3), maxSubStep [s], fixedSubStep [s].
+
+    Every injection model must use parcelBasisType fixed with nParticle 1;
+    wall patches must stick (patchInteractionModel localInteraction or
+    standardWallInteraction with type stick).
+
+SourceFiles
+    EllipsoidCloudI.H
+    EllipsoidCloud.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef EllipsoidCloud_H
+#define EllipsoidCloud_H
+
+#include "volFields.H"
+#include "PtrList.H"
+#include "ipeParticleType.H"
+#include "ipeWallSearch.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                       Class EllipsoidCloud Declaration
+\*---------------------------------------------------------------------------*/
+
+template<class CloudType>
+class EllipsoidCloud
+:
+    public CloudType
+{
+public:
+
+    typedef CloudType cloudType;
+    typedef typename CloudType::parcelType parcelType;
+    typedef EllipsoidCloud<CloudType> ellipsoidCloudType;
+
+
+private:
+
+    // Private data
+
+        //- The settings sub-dictionary (ipe) of the cloud properties
+        const dictionary& ipeDict_;
+
+        //- Particle types
+        PtrList<ipeParticleType> types_;
+
+        //- Types whose model is chosen automatically
+        boolList autoModel_;
+
+        //- Bound on the inertia-free model's error for model auto
+        scalar autoTolerance_;
+
+        //- Release each injected parcel once per type
+        bool releaseEveryType_;
+
+        //- Random orientation (else eulerAngles_)
+        bool randomOrientation_;
+
+        //- Fixed initial orientation, z-x-z Euler angles [rad]
+        vector eulerAngles_;
+
+        //- Start at the fluid's velocity (else at rest)
+        bool velocityFromFluid_;
+
+        //- Start at the fluid's angular velocity (else not rotating)
+        bool omegaFromFluid_;
+
+        //- Key of the random orientations
+        label seed_;
+
+        //- Parcels older than this are removed [s] (0: never)
+        scalar maxAge_;
+
+        //- Deposit on surface contact, not only on centre contact
+        bool interception_;
+
+        //- The flow field does not change (frozen-field solver)
+        bool frozenFlow_;
+
+        //- Velocity gradient
+        autoPtr<volTensorField> gradU_;
+
+        //- Wall search for interception
+        autoPtr<ipeWallSearch> wallSearch_;
+
+        //- The parcel being injected (its injection-time move is skipped)
+        const parcelType* injecting_;
+
+        // Counts since the start of the run (global totals, same on every
+        // processor) and this processor's increments since
+            labelList injected0_, escaped0_, removed0_;
+            labelList injected_, escaped_, removed_;
+            labelList escapedOnPatch0_, escapedOnPatch_;
+
+        //- Integrator work on this processor (rhs, sub-steps, rejections)
+        ipe_counters work_;
+
+
+    // Private Member Functions
+
+        //- Read the settings and the particle types
+        void readSettings();
+
+        //- Check the injection models (fixed, nParticle 1)
+        void checkInjectionModels() const;
+
+        //- Update grad(U) (once for a frozen field)
+        void updateGradU();
+
+        //- Choose the model of the types set to auto
+        void selectModels();
+
+        //- Read the counts from the cloud's output properties (restart)
+        void readCounts();
+
+        //- Global totals of the counts
+        labelList total(const labelList& base, const labelList& local) const;
+
+        //- Store the counts in the output properties (written with them)
+        void writeCounts();
+
+        //- No copy assignment
+        void operator=(const EllipsoidCloud&) = delete;
+
+
+public:
+
+    // Constructors
+
+        //- Construct given carrier fields
+        EllipsoidCloud
+        (
+            const word& cloudName,
+            const volScalarField& rho,
+            const volVectorField& U,
+            const volScalarField& mu,
+            const dimensionedVector& g,
+            const bool frozenFlow = false,
+            const bool readFields = true
+        );
+
+        //- Copy constructor with new name
+        EllipsoidCloud(EllipsoidCloud<CloudType>& c, const word& name);
+
+        //- Copy constructor with new name - creates bare cloud
+        EllipsoidCloud
+        (
+            const fvMesh& mesh,
+            const word& name,
+            const EllipsoidCloud<CloudType>& c
+        );
+
+        virtual autoPtr<Cloud<parcelType>> clone(const word& name)
+        {
+            return autoPtr<Cloud<parcelType>>
+            (
+                new EllipsoidCloud(*this, name)
+            );
+        }
+
+        virtual autoPtr<Cloud<parcelType>> cloneBare(const word& name) const
+        {
+            return autoPtr<Cloud<parcelType>>
+            (
+                new EllipsoidCloud(this->mesh(), name, *this)
+            );
+        }
+
+
+    //- Destructor
+    virtual ~EllipsoidCloud() = default;
+
+
+    // Member Functions
+
+        // Access
+
+            inline const PtrList<ipeParticleType>& types() const;
+            inline const volTensorField& gradU() const;
+            inline const ipeWallSearch& wallSearch() const;
+            inline bool interception() const;
+            inline scalar maxAge() const;
+            inline bool velocityFromFluid() const;
+            inline bool omegaFromFluid() const;
+            inline ipe_counters& work();
+
+
+        // Bookkeeping (called by the parcels)
+
+            inline void countEscaped(const label ptype, const label patchi);
+            inline void countRemoved(const label ptype);
+
+            //- True, once, for the parcel being injected: its injection-time
+            //  move is skipped, Cloud::move moves it over the whole step
+            inline bool skipInjectionMove(const parcelType& p);
+
+
+        // Cloud evolution
+
+            //- Set the properties of a newly injected parcel, and release
+            //  its copies for the other types
+            void checkParcelProperties
+            (
+                parcelType& parcel,
+                const scalar lagrangianDt,
+                const bool fullyDescribed
+            );
+
+            //- Evolve the cloud
+            void evolve();
+
+            //- Move the parcels (KinematicCloud's motion)
+            template<class TrackCloudType>
+            void motion
+            (
+                TrackCloudType& cloud,
+                typename parcelType::trackingData& td
+            );
+
+            //- Print the cloud information and check the accounting
+            void info();
+
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#include "EllipsoidCloudI.H"
+
+#ifdef NoRepository
+    #include "EllipsoidCloud.C"
+#endif
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,363 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | ipe: inhomogeneous prolate ellipsoids for OpenFOAM
+   \\    /   O peration     |
+    \\  /    A nd           | SPDX-License-Identifier: GPL-3.0-or-later
+     \\/     M anipulation  |
+\*---------------------------------------------------------------------------*/
+
+#include "EllipsoidParcel.H"
+#include "wallPolyPatch.H"
+#include "ipeCoreStatus.H"
+#include "ipe_evolve.h"
+#include "ipeParticleType.H"
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+template<class ParcelType>
+Foam::EllipsoidParcel<ParcelType>::EllipsoidParcel(const EllipsoidParcel<ParcelType>& p)
+:
+    ParcelType(p),
+    q_(p.q_),
+    omega_(p.omega_),
+    pending_(p.pending_),
+    pendingTime_(p.pendingTime_),
+    hNext_(p.hNext_),
+    contact_(p.contact_),
+    ptype_(p.ptype_),
+    fate_(p.fate_),
+    depositPatch_(p.depositPatch_)
+{}
+
+
+template<class ParcelType>
+Foam::EllipsoidParcel<ParcelType>::EllipsoidParcel
+(
+    const EllipsoidParcel<ParcelType>& p,
+    const polyMesh& mesh
+)
+:
+    ParcelType(p, mesh),
+    q_(p.q_),
+    omega_(p.omega_),
+    pending_(p.pending_),
+    pendingTime_(p.pendingTime_),
+    hNext_(p.hNext_),
+    contact_(p.contact_),
+    ptype_(p.ptype_),
+    fate_(p.fate_),
+    depositPatch_(p.depositPatch_)
+{}
+
+
+// * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * * //
+
+template<class ParcelType>
+template<class TrackCloudType>
+void Foam::EllipsoidParcel<ParcelType>::trackPending
+(
+    TrackCloudType& cloud,
+    trackingData& td,
+    const scalar trackTime
+)
+{
+    typename TrackCloudType::parcelType& p =
+        static_cast<typename TrackCloudType::parcelType&>(*this);
+
+    while (td.keepParticle && !td.switchProcessor && pendingTime_ > 0)
+    {
+        const point start(p.position());
+        const scalar remaining = p.trackToFace(pending_, pendingTime_/trackTime);
+        const scalar dt = (1 - remaining)*pendingTime_;
+        pending_ *= remaining;
+        pendingTime_ *= remaining;
+        p.age() += dt;
+
+        if (p.onFace())
+        {
+            cloud.functions().postFace(p, td.keepParticle);
+        }
+        cloud.functions().postMove(p, dt, start, td.keepParticle);
+        if (p.onFace() && td.keepParticle)
+        {
+            p.hitFace(pending_, cloud, td);
+        }
+    }
+}
+
+
+template<class ParcelType>
+template<class TrackCloudType>
+void Foam::EllipsoidParcel<ParcelType>::deposit
+(
+    TrackCloudType& cloud,
+    trackingData& td,
+    const label patchi,
+    const vector& contact,
+    const fateType how
+)
+{
+    typename TrackCloudType::parcelType& p =
+        static_cast<typename TrackCloudType::parcelType&>(*this);
+
+    fate_ = how;
+    depositPatch_ = patchi;
+    contact_ = contact;
+    pending_ = Zero;
+    pendingTime_ = 0;
+    // Recorded (e.g. by patchPostProcessing) as it touched, then frozen
+    cloud.functions().postPatch(p, p.mesh().boundaryMesh()[patchi], td.keepParticle);
+    p.U() = Zero;
+    omega_ = Zero;
+    p.active(false);
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+template<class ParcelType>
+template<class TrackCloudType>
+bool Foam::EllipsoidParcel<ParcelType>::move
+(
+    TrackCloudType& cloud,
+    trackingData& td,
+    const scalar trackTime
+)
+{
+    typename TrackCloudType::parcelType& p =
+        static_cast<typename TrackCloudType::parcelType&>(*this);
+
+    td.switchProcessor = false;
+    td.keepParticle = true;
+
+    // The injection model moves a new parcel over the rest of its step, and
+    // Cloud::move then moves it over the whole step: only the latter counts
+    if (cloud.skipInjectionMove(p))
+    {
+        return true;
+    }
+
+    const ipeParticleType& ptype = cloud.types()[ptype_];
+    const scalarField& cellLengthScale = cloud.cellLengthScale();
+    const scalar maxCo = cloud.solution().maxCo();
+
+    while (td.keepParticle && !td.switchProcessor && p.stepFraction() < 1)
+    {
+        if (!p.active())
+        {
+            p.stepFraction() = 1; // deposited: stays where it touched
+            break;
+        }
+        if (pendingTime_ > 0)
+        {
+            // A sub-step interrupted by a processor boundary: finish it
+            trackPending(cloud, td, trackTime);
+            continue;
+        }
+        const scalar tLeft = (1 - p.stepFraction())*trackTime;
+        if (tLeft <= 1e-12*trackTime)
+        {
+            p.stepFraction() = 1; // rounding of the step fractions
+            break;
+        }
+        if (cloud.maxAge() > 0 && p.age() >= cloud.maxAge())
+        {
+            cloud.countRemoved(ptype_);
+            td.keepParticle = false;
+            break;
+        }
+
+        // The fluid at G, extended linearly over the sub-step (ipe_fluid.h)
+        const tetIndices tetIs(p.currentTetIndices());
+        const vector x(p.position());
+        const vector Uc(td.UInterp().interpolate(p.coordinates(), tetIs));
+        // OpenFOAM's grad(U)_ij = d u_j/d x_i: the transpose of the core's L
+        const tensor gradU(td.gradUInterp().interpolate(p.coordinates(), tetIs));
+        ipe_fluid f;
+        for (direction i = 0; i < 3; ++i)
+        {
+            f.x0[i] = x[i];
+            f.u[i] = Uc[i];
+            f.g[i] = td.g()[i];
+            for (direction j = 0; j < 3; ++j)
+            {
+                f.L[3*i + j] = gradU(j, i);
+            }
+        }
+        f.rho = td.rhoInterp().interpolate(p.coordinates(), tetIs);
+        f.mu = td.muInterp().interpolate(p.coordinates(), tetIs);
+
+        if (fate_ == fNew)
+        {
+            if (cloud.velocityFromFluid())
+            {
+                p.U() = Uc;
+            }
+            if (cloud.omegaFromFluid())
+            {
+                // Fluid angular velocity: half the vorticity
+                omega_ = 0.5*vector
+                (
+                    f.L[7] - f.L[5], f.L[2] - f.L[6], f.L[3] - f.L[1]
+                );
+            }
+            fate_ = fInFlight;
+        }
+
+        // One sub-step: at most the rest of the step and maxCo cell lengths
+        const scalar speed = max(mag(p.U()), mag(Uc));
+        const scalar l = cellLengthScale[p.cell()];
+        const scalar hLeft = speed*tLeft > maxCo*l ? maxCo*l/speed : tLeft;
+
+        ipe_state s;
+        getState(s);
+        double h = hNext_;
+        double taken = 0;
+        const int status = ipe_evolve_step
+        (
+            &ptype.control(), &ptype.body(), &f, hLeft, &h, &taken, &s, &cloud.work()
+        );
+        if (status < 0)
+        {
+            ipeCheck
+            (
+                status,
+                "parcel (origProc origId) = (" + Foam::name(p.origProc()) + " "
+              + Foam::name(p.origId()) + "), type " + ptype.name() + ", cell "
+              + Foam::name(p.cell()) + ", t = " + cloud.db().time().timeName()
+            );
+        }
+        hNext_ = h;
+        for (direction i = 0; i < 3; ++i)
+        {
+            p.U()[i] = s.v[i];
+            omega_[i] = s.w[i];
+        }
+        for (direction i = 0; i < 4; ++i)
+        {
+            q_[i] = s.q[i];
+        }
+        pending_ = vector(s.x[0], s.x[1], s.x[2]) - x;
+        pendingTime_ = taken;
+        trackPending(cloud, td, trackTime);
+
+        // Interception: the surface touches the nearest wall
+        if
+        (
+            cloud.interception() && td.keepParticle && !td.switchProcessor
+         && p.active() && cloud.wallSearch().nearWall(p.cell())
+        )
+        {
+            const point G(p.position());
+            point pw;
+            label patchi = -1;
+            if (cloud.wallSearch().nearest(G, ptype.body().a[0], pw, patchi))
+            {
+                const vector d(pw - G);
+                const scalar dist = mag(d);
+                double c[3] = {0, 0, 0};
+                const scalar reach =
+                    dist > VSMALL
+                  ? ipe_body_support(&ptype.body(), q_.cdata(), (d/dist).cdata(), c)
+                  : 0;
+                if (dist <= reach)
+                {
+                    deposit(cloud, td, patchi, G + vector(c[0], c[1], c[2]), fInterception);
+                }
+            }
+        }
+    }
+
+    return td.keepParticle;
+}
+
+
+template<class ParcelType>
+template<class TrackCloudType>
+bool Foam::EllipsoidParcel<ParcelType>::hitPatch
+(
+    TrackCloudType& cloud,
+    trackingData& td
+)
+{
+    typename TrackCloudType::parcelType& p =
+        static_cast<typename TrackCloudType::parcelType&>(*this);
+
+    const polyPatch& pp = p.mesh().boundaryMesh()[p.patch()];
+    const bool wall = isA<wallPolyPatch>(pp);
+    if (wall)
+    {
+        // Impaction: the centre reached the wall. Set before the base
+        // records the parcel (cloud function objects) and makes it stick.
+        fate_ = fImpaction;
+        depositPatch_ = pp.index();
+        contact_ = p.position();
+        pending_ = Zero;
+        pendingTime_ = 0;
+    }
+
+    const bool handled = ParcelType::hitPatch(cloud, td);
+
+    if (wall)
+    {
+        if (p.active() || !td.keepParticle)
+        {
+            FatalErrorInFunction
+                << "Wall patch " << pp.name() << ": the patch interaction model"
+                << " did not make the parcel stick. ipe deposits a parcel on its"
+                << " first wall contact: use type stick for walls in "
+                << cloud.particleProperties().name() << exit(FatalError);
+        }
+        omega_ = Zero;
+    }
+    else if (handled && !td.keepParticle)
+    {
+        cloud.countEscaped(ptype_, pp.index());
+    }
+    return handled;
+}
+
+
+template<class ParcelType>
+template<class TrackCloudType>
+void Foam::EllipsoidParcel<ParcelType>::hitBasicPatch
+(
+    TrackCloudType& cloud,
+    trackingData& td
+)
+{
+    // A patch that no interaction model handles: the parcel leaves
+    // (particle::hitBasicPatch) and is counted as escaped through it
+    td.keepParticle = false;
+    cloud.countEscaped(ptype_, this->patch());
+}
+
+
+template<class ParcelType>
+void Foam::EllipsoidParcel<ParcelType>::transformProperties(const tensor& T)
+{
+    if (mag(T - tensor::I) > SMALL)
+    {
+        FatalErrorInFunction
+            << "Rotational cyclic patches are not supported by ipe parcels"
+            << exit(FatalError);
+    }
+    ParcelType::transformProperties(T);
+}
+
+
+template<class ParcelType>
+void Foam::EllipsoidParcel<ParcelType>::transformProperties
+(
+    const vector& separation
+)
+{
+    ParcelType::transformProperties(separation);
+}
+
+
+// * * * * * * * * * * * * * * * *  IOStream operators * * * * * * * * * * * //
+
+#include "EllipsoidParcelIO.C"
+
+// ************************************************************************* //

@@ -1,0 +1,345 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | ipe: inhomogeneous prolate ellipsoids for OpenFOAM
+   \\    /   O peration     |
+    \\  /    A nd           | SPDX-License-Identifier: GPL-3.0-or-later
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+Class
+    Foam::EllipsoidParcel
+
+Description
+    Parcel layer for inhomogeneous prolate ellipsoids on top of KinematicParcel
+    (as CollidingParcel and MPPICParcel are): adds the orientation (unit
+    quaternion, scalar first, body -> lab; src/core/ipe_conventions.h), the
+    angular velocity, the particle-type index and the deposition record.
+
+    move() advances each sub-step with the C core (ipe_evolve_step) on the
+    fluid sampled at the parcel - U and grad(U) by the cloud's interpolation
+    scheme, rho, mu - and tracks exactly the core's displacement through the
+    mesh. A displacement interrupted by a processor boundary is finished on
+    the neighbour (pending_), so serial and parallel runs take the same steps.
+    After every sub-step the ellipsoid's support function along the nearest
+    wall normal is compared with the wall distance (interception,
+    ipeWallSearch); the centre reaching a wall face is handled by the cloud's
+    patch interaction model (which must stick on walls). Deposited parcels
+    stay in the cloud, inactive, with fate, patch and contact point.
+
+    The physics is all in the C core: this class only samples, calls and
+    tracks.
+
+SourceFiles
+    EllipsoidParcelI.H
+    EllipsoidParcelTrackingDataI.H
+    EllipsoidParcel.C
+    EllipsoidParcelIO.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef EllipsoidParcel_H
+#define EllipsoidParcel_H
+
+#include "particle.H"
+#include "FixedList.H"
+#include "interpolation.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+template<class ParcelType>
+class EllipsoidParcel;
+
+template<class ParcelType>
+Ostream& operator<<(Ostream&, const EllipsoidParcel<ParcelType>&);
+
+/*---------------------------------------------------------------------------*\
+                       Class EllipsoidParcel Declaration
+\*---------------------------------------------------------------------------*/
+
+template<class ParcelType>
+class EllipsoidParcel
+:
+    public ParcelType
+{
+public:
+
+    //- What became of the parcel
+    enum fateType
+    {
+        fNew = -1,          //!< injected, initial velocities not yet set
+        fInFlight = 0,      //!< moving
+        fImpaction = 1,     //!< deposited: its centre reached a wall face
+        fInterception = 2   //!< deposited: its surface touched a wall
+    };
+
+    //- Size in bytes of the fields
+    static const std::size_t sizeofFields;
+
+    //- Use the base class constant properties
+    typedef typename ParcelType::constantProperties constantProperties;
+
+    //- Tracking data: the base's interpolators plus one for grad(U)
+    class trackingData
+    :
+        public ParcelType::trackingData
+    {
+        //- Velocity gradient interpolator (same scheme as U)
+        autoPtr<interpolation<tensor>> gradUInterp_;
+
+    public:
+
+        typedef typename ParcelType::trackingData::trackPart trackPart;
+
+        template<class TrackCloudType>
+        inline trackingData
+        (
+            const TrackCloudType& cloud,
+            trackPart part = ParcelType::trackingData::tpLinearTrack
+        );
+
+        inline const interpolation<tensor>& gradUInterp() const;
+    };
+
+
+protected:
+
+    // Protected data (contiguous: transferred and written as one block)
+
+        //- Orientation: unit quaternion (q0 q1 q2 q3), body -> lab
+        FixedList<scalar, 4> q_;
+
+        //- Angular velocity, lab frame [rad/s]
+        vector omega_;
+
+        //- Displacement of the current sub-step still to be tracked [m]
+        vector pending_;
+
+        //- The time the pending displacement represents [s]
+        scalar pendingTime_;
+
+        //- The integrator's suggested next sub-step [s] (0: none yet)
+        scalar hNext_;
+
+        //- Wall contact point at deposition [m]
+        vector contact_;
+
+        //- Particle type (index into the cloud's types)
+        label ptype_;
+
+        //- fateType
+        label fate_;
+
+        //- Patch of deposition (-1 while in flight)
+        label depositPatch_;
+
+
+    // Protected Member Functions
+
+        //- The C core's state of this parcel (position from the tracking)
+        template<class StateType>
+        inline void getState(StateType& s) const;
+
+        //- Track the pending displacement through the mesh
+        template<class TrackCloudType>
+        void trackPending
+        (
+            TrackCloudType& cloud,
+            trackingData& td,
+            const scalar trackTime
+        );
+
+        //- Deposit on patch patchi with the given contact point
+        template<class TrackCloudType>
+        void deposit
+        (
+            TrackCloudType& cloud,
+            trackingData& td,
+            const label patchi,
+            const vector& contact,
+            const fateType how
+        );
+
+
+public:
+
+    //- Runtime type information
+    TypeName("EllipsoidParcel");
+
+    //- String representation of properties
+    AddToPropertyList
+    (
+        ParcelType,
+        " (q0 q1 q2 q3)"
+      + " (omegax omegay omegaz)"
+      + " (pendingx pendingy pendingz)"
+      + " pendingTime"
+      + " hNext"
+      + " (contactx contacty contactz)"
+      + " ptype"
+      + " fate"
+      + " depositPatch"
+    );
+
+
+    // Constructors
+
+        //- Construct from mesh, position and cell; other properties null
+        inline EllipsoidParcel
+        (
+            const polyMesh& mesh,
+            const vector& position,
+            const label celli
+        );
+
+        //- Construct from Istream
+        EllipsoidParcel
+        (
+            const polyMesh& mesh,
+            Istream& is,
+            bool readFields = true,
+            bool newFormat = true
+        );
+
+        //- Construct as a copy
+        EllipsoidParcel(const EllipsoidParcel& p);
+
+        //- Construct as a copy
+        EllipsoidParcel(const EllipsoidParcel& p, const polyMesh& mesh);
+
+        //- Construct and return a (basic particle) clone
+        virtual autoPtr<particle> clone() const
+        {
+            return autoPtr<particle>(new EllipsoidParcel(*this));
+        }
+
+        //- Construct and return a (basic particle) clone
+        virtual autoPtr<particle> clone(const polyMesh& mesh) const
+        {
+            return autoPtr<particle>(new EllipsoidParcel(*this, mesh));
+        }
+
+        //- Factory class to read-construct particles for parallel transfer
+        class iNew
+        {
+            const polyMesh& mesh_;
+
+        public:
+
+            iNew(const polyMesh& mesh)
+            :
+                mesh_(mesh)
+            {}
+
+            autoPtr<EllipsoidParcel<ParcelType>> operator()(Istream& is) const
+            {
+                return autoPtr<EllipsoidParcel<ParcelType>>
+                (
+                    new EllipsoidParcel<ParcelType>(mesh_, is, true)
+                );
+            }
+        };
+
+
+    // Member Functions
+
+        // Access
+
+            inline const FixedList<scalar, 4>& q() const;
+            inline FixedList<scalar, 4>& q();
+            inline const vector& omega() const;
+            inline vector& omega();
+            inline label ptype() const;
+            inline label& ptype();
+            inline label fate() const;
+            inline label& fate();
+            inline label depositPatch() const;
+            inline const vector& contact() const;
+            inline scalar hNext() const;
+
+            //- Long-axis (body axis 1) direction in the lab frame
+            inline vector axis() const;
+
+
+        // Tracking
+
+            //- Move the parcel over trackTime (one flow step, or the steady
+            //  mode's maximum track time)
+            template<class TrackCloudType>
+            bool move
+            (
+                TrackCloudType& cloud,
+                trackingData& td,
+                const scalar trackTime
+            );
+
+            //- Patch interaction: the base's, plus deposition and escape
+            //  bookkeeping
+            template<class TrackCloudType>
+            bool hitPatch(TrackCloudType& cloud, trackingData& td);
+
+            //- A patch no interaction model handles: escape, counted
+            template<class TrackCloudType>
+            void hitBasicPatch(TrackCloudType& cloud, trackingData& td);
+
+            //- Transform the physical properties by the tensor T
+            virtual void transformProperties(const tensor& T);
+
+            //- Transform the physical properties by a separation
+            virtual void transformProperties(const vector& separation);
+
+
+        // I-O
+
+            template<class CloudType>
+            static void readFields(CloudType& c);
+
+            template<class CloudType>
+            static void writeFields(const CloudType& c);
+
+            void writeProperties
+            (
+                Ostream& os,
+                const wordRes& filters,
+                const word& delim,
+                const bool namesOnly
+            ) const;
+
+            template<class CloudType>
+            static void readObjects(CloudType& c, const objectRegistry& obr);
+
+            template<class CloudType>
+            static void writeObjects(const CloudType& c, objectRegistry& obr);
+
+
+    // Ostream Operator
+
+        friend Ostream& operator<< <ParcelType>
+        (
+            Ostream&,
+            const EllipsoidParcel<ParcelType>&
+        );
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#include "EllipsoidParcelI.H"
+#include "EllipsoidParcelTrackingDataI.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#ifdef NoRepository
+    #include "EllipsoidParcel.C"
+#endif
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

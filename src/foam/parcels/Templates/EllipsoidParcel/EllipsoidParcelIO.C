@@ -1,0 +1,320 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | ipe: inhomogeneous prolate ellipsoids for OpenFOAM
+   \\    /   O peration     |
+    \\  /    A nd           | SPDX-License-Identifier: GPL-3.0-or-later
+     \\/     M anipulation  |
+\*---------------------------------------------------------------------------*/
+
+#include "EllipsoidParcel.H"
+#include "IOstreams.H"
+#include "IOField.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+template<class ParcelType>
+Foam::string Foam::EllipsoidParcel<ParcelType>::propertyList_ =
+    Foam::EllipsoidParcel<ParcelType>::propertyList();
+
+
+template<class ParcelType>
+const std::size_t Foam::EllipsoidParcel<ParcelType>::sizeofFields
+(
+    sizeof(EllipsoidParcel<ParcelType>) - sizeof(ParcelType)
+);
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+template<class ParcelType>
+Foam::EllipsoidParcel<ParcelType>::EllipsoidParcel
+(
+    const polyMesh& mesh,
+    Istream& is,
+    bool readFields,
+    bool newFormat
+)
+:
+    ParcelType(mesh, is, readFields, newFormat),
+    q_(Zero),
+    omega_(Zero),
+    pending_(Zero),
+    pendingTime_(0),
+    hNext_(0),
+    contact_(Zero),
+    ptype_(0),
+    fate_(fNew),
+    depositPatch_(-1)
+{
+    q_[0] = 1;
+    if (readFields)
+    {
+        if (is.format() == IOstream::ASCII)
+        {
+            is  >> q_ >> omega_ >> pending_ >> pendingTime_ >> hNext_
+                >> contact_ >> ptype_ >> fate_ >> depositPatch_;
+        }
+        else if (!is.checkLabelSize<>() || !is.checkScalarSize<>())
+        {
+            FatalIOErrorInFunction(is)
+                << "ipe parcels cannot be read from binary files with another"
+                << " label or scalar size" << exit(FatalIOError);
+        }
+        else
+        {
+            is.read(reinterpret_cast<char*>(q_.data()), sizeofFields);
+        }
+    }
+    is.check(FUNCTION_NAME);
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+template<class ParcelType>
+template<class CloudType>
+void Foam::EllipsoidParcel<ParcelType>::readFields(CloudType& c)
+{
+    const bool valid = c.size();
+
+    ParcelType::readFields(c);
+
+    IOField<scalar> q0(c.fieldIOobject("q0", IOobject::MUST_READ), valid);
+    c.checkFieldIOobject(c, q0);
+    IOField<scalar> q1(c.fieldIOobject("q1", IOobject::MUST_READ), valid);
+    c.checkFieldIOobject(c, q1);
+    IOField<scalar> q2(c.fieldIOobject("q2", IOobject::MUST_READ), valid);
+    c.checkFieldIOobject(c, q2);
+    IOField<scalar> q3(c.fieldIOobject("q3", IOobject::MUST_READ), valid);
+    c.checkFieldIOobject(c, q3);
+    IOField<vector> omega(c.fieldIOobject("omega", IOobject::MUST_READ), valid);
+    c.checkFieldIOobject(c, omega);
+    IOField<vector> pending(c.fieldIOobject("pending", IOobject::MUST_READ), valid);
+    c.checkFieldIOobject(c, pending);
+    IOField<scalar> pendingTime
+    (
+        c.fieldIOobject("pendingTime", IOobject::MUST_READ), valid
+    );
+    c.checkFieldIOobject(c, pendingTime);
+    IOField<scalar> hNext(c.fieldIOobject("hNext", IOobject::MUST_READ), valid);
+    c.checkFieldIOobject(c, hNext);
+    IOField<vector> contact(c.fieldIOobject("contact", IOobject::MUST_READ), valid);
+    c.checkFieldIOobject(c, contact);
+    IOField<label> ptype(c.fieldIOobject("ptype", IOobject::MUST_READ), valid);
+    c.checkFieldIOobject(c, ptype);
+    IOField<label> fate(c.fieldIOobject("fate", IOobject::MUST_READ), valid);
+    c.checkFieldIOobject(c, fate);
+    IOField<label> depositPatch
+    (
+        c.fieldIOobject("depositPatch", IOobject::MUST_READ), valid
+    );
+    c.checkFieldIOobject(c, depositPatch);
+
+    label i = 0;
+    for (EllipsoidParcel<ParcelType>& p : c)
+    {
+        p.q_[0] = q0[i];
+        p.q_[1] = q1[i];
+        p.q_[2] = q2[i];
+        p.q_[3] = q3[i];
+        p.omega_ = omega[i];
+        p.pending_ = pending[i];
+        p.pendingTime_ = pendingTime[i];
+        p.hNext_ = hNext[i];
+        p.contact_ = contact[i];
+        p.ptype_ = ptype[i];
+        p.fate_ = fate[i];
+        p.depositPatch_ = depositPatch[i];
+        const scalar n2 = sqr(q0[i]) + sqr(q1[i]) + sqr(q2[i]) + sqr(q3[i]);
+        if (!(mag(n2 - 1) < 1e-6))
+        {
+            FatalErrorInFunction
+                << q0.objectPath() << ": parcel " << i << ": orientation (q0 q1 q2 q3) = (" << q0[i]
+                << " " << q1[i] << " " << q2[i] << " " << q3[i]
+                << ") is not a unit quaternion" << exit(FatalError);
+        }
+        ++i;
+    }
+}
+
+
+template<class ParcelType>
+template<class CloudType>
+void Foam::EllipsoidParcel<ParcelType>::writeFields(const CloudType& c)
+{
+    ParcelType::writeFields(c);
+
+    const label np = c.size();
+
+    IOField<scalar> q0(c.fieldIOobject("q0", IOobject::NO_READ), np);
+    IOField<scalar> q1(c.fieldIOobject("q1", IOobject::NO_READ), np);
+    IOField<scalar> q2(c.fieldIOobject("q2", IOobject::NO_READ), np);
+    IOField<scalar> q3(c.fieldIOobject("q3", IOobject::NO_READ), np);
+    IOField<vector> axis(c.fieldIOobject("axis", IOobject::NO_READ), np);
+    IOField<vector> omega(c.fieldIOobject("omega", IOobject::NO_READ), np);
+    IOField<vector> pending(c.fieldIOobject("pending", IOobject::NO_READ), np);
+    IOField<scalar> pendingTime
+    (
+        c.fieldIOobject("pendingTime", IOobject::NO_READ), np
+    );
+    IOField<scalar> hNext(c.fieldIOobject("hNext", IOobject::NO_READ), np);
+    IOField<vector> contact(c.fieldIOobject("contact", IOobject::NO_READ), np);
+    IOField<label> ptype(c.fieldIOobject("ptype", IOobject::NO_READ), np);
+    IOField<label> fate(c.fieldIOobject("fate", IOobject::NO_READ), np);
+    IOField<label> depositPatch
+    (
+        c.fieldIOobject("depositPatch", IOobject::NO_READ), np
+    );
+
+    label i = 0;
+    for (const EllipsoidParcel<ParcelType>& p : c)
+    {
+        q0[i] = p.q_[0];
+        q1[i] = p.q_[1];
+        q2[i] = p.q_[2];
+        q3[i] = p.q_[3];
+        axis[i] = p.axis();
+        omega[i] = p.omega_;
+        pending[i] = p.pending_;
+        pendingTime[i] = p.pendingTime_;
+        hNext[i] = p.hNext_;
+        contact[i] = p.contact_;
+        ptype[i] = p.ptype_;
+        fate[i] = p.fate_;
+        depositPatch[i] = p.depositPatch_;
+        ++i;
+    }
+
+    const bool valid = np > 0;
+    q0.write(valid);
+    q1.write(valid);
+    q2.write(valid);
+    q3.write(valid);
+    axis.write(valid);
+    omega.write(valid);
+    pending.write(valid);
+    pendingTime.write(valid);
+    hNext.write(valid);
+    contact.write(valid);
+    ptype.write(valid);
+    fate.write(valid);
+    depositPatch.write(valid);
+}
+
+
+template<class ParcelType>
+void Foam::EllipsoidParcel<ParcelType>::writeProperties
+(
+    Ostream& os,
+    const wordRes& filters,
+    const word& delim,
+    const bool namesOnly
+) const
+{
+    ParcelType::writeProperties(os, filters, delim, namesOnly);
+
+    #undef  writeProp
+    #define writeProp(Name, Value)                                            \
+        ParcelType::writeProperty(os, Name, Value, namesOnly, delim, filters)
+
+    writeProp("q0", q_[0]);
+    writeProp("q1", q_[1]);
+    writeProp("q2", q_[2]);
+    writeProp("q3", q_[3]);
+    writeProp("axis", axis());
+    writeProp("omega", omega_);
+    writeProp("contact", contact_);
+    writeProp("ptype", ptype_);
+    writeProp("fate", fate_);
+    writeProp("depositPatch", depositPatch_);
+
+    #undef writeProp
+}
+
+
+template<class ParcelType>
+template<class CloudType>
+void Foam::EllipsoidParcel<ParcelType>::readObjects
+(
+    CloudType& c,
+    const objectRegistry& obr
+)
+{
+    ParcelType::readObjects(c, obr);
+}
+
+
+template<class ParcelType>
+template<class CloudType>
+void Foam::EllipsoidParcel<ParcelType>::writeObjects
+(
+    const CloudType& c,
+    objectRegistry& obr
+)
+{
+    ParcelType::writeObjects(c, obr);
+
+    const label np = c.size();
+    auto& q0 = cloud::createIOField<scalar>("q0", np, obr);
+    auto& q1 = cloud::createIOField<scalar>("q1", np, obr);
+    auto& q2 = cloud::createIOField<scalar>("q2", np, obr);
+    auto& q3 = cloud::createIOField<scalar>("q3", np, obr);
+    auto& axis = cloud::createIOField<vector>("axis", np, obr);
+    auto& omega = cloud::createIOField<vector>("omega", np, obr);
+    auto& ptype = cloud::createIOField<label>("ptype", np, obr);
+    auto& fate = cloud::createIOField<label>("fate", np, obr);
+
+    label i = 0;
+    for (const EllipsoidParcel<ParcelType>& p : c)
+    {
+        q0[i] = p.q_[0];
+        q1[i] = p.q_[1];
+        q2[i] = p.q_[2];
+        q3[i] = p.q_[3];
+        axis[i] = p.axis();
+        omega[i] = p.omega_;
+        ptype[i] = p.ptype_;
+        fate[i] = p.fate_;
+        ++i;
+    }
+}
+
+
+// * * * * * * * * * * * * * * * IOstream Operators  * * * * * * * * * * * * //
+
+template<class ParcelType>
+Foam::Ostream& Foam::operator<<
+(
+    Ostream& os,
+    const EllipsoidParcel<ParcelType>& p
+)
+{
+    if (os.format() == IOstream::ASCII)
+    {
+        os  << static_cast<const ParcelType&>(p)
+            << token::SPACE << p.q_
+            << token::SPACE << p.omega_
+            << token::SPACE << p.pending_
+            << token::SPACE << p.pendingTime_
+            << token::SPACE << p.hNext_
+            << token::SPACE << p.contact_
+            << token::SPACE << p.ptype_
+            << token::SPACE << p.fate_
+            << token::SPACE << p.depositPatch_;
+    }
+    else
+    {
+        os  << static_cast<const ParcelType&>(p);
+        os.write
+        (
+            reinterpret_cast<const char*>(p.q_.cdata()),
+            EllipsoidParcel<ParcelType>::sizeofFields
+        );
+    }
+
+    os.check(FUNCTION_NAME);
+    return os;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,40 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | ipe: inhomogeneous prolate ellipsoids for OpenFOAM
+   \\    /   O peration     |
+    \\  /    A nd           | SPDX-License-Identifier: GPL-3.0-or-later
+     \\/     M anipulation  |
+\*---------------------------------------------------------------------------*/
+
+template<class ParcelType>
+template<class TrackCloudType>
+inline Foam::EllipsoidParcel<ParcelType>::trackingData::trackingData
+(
+    const TrackCloudType& cloud,
+    trackPart part
+)
+:
+    ParcelType::trackingData(cloud, part),
+    gradUInterp_
+    (
+        interpolation<tensor>::New
+        (
+            cloud.solution().interpolationSchemes().template get<word>
+            (
+                cloud.U().name()
+            ),
+            cloud.gradU()
+        )
+    )
+{}
+
+
+template<class ParcelType>
+inline const Foam::interpolation<Foam::tensor>&
+Foam::EllipsoidParcel<ParcelType>::trackingData::gradUInterp() const
+{
+    return *gradUInterp_;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,129 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | ipe: inhomogeneous prolate ellipsoids for OpenFOAM
+   \\    /   O peration     |
+    \\  /    A nd           | SPDX-License-Identifier: GPL-3.0-or-later
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+Class
+    Foam::ipeParticleType
+
+Description
+    One named particle type of an ipe cloud: the user's parameters, validated
+    once by the C core (ipe_body_init), and the integrator control that goes
+    with it. Every entry is checked: a missing, misspelt or out-of-range entry
+    is a FatalIOError naming it and the file.
+
+Usage
+    An entry of the cloud's \c types dictionary:
+    \verbatim
+    fibreHeavyEnd
+    {
+        lambda      20;         // aspect ratio a1/a3 [-], >= 1
+        dEq         5e-6;       // volume-equivalent diameter [m]
+        rho         2400;       // matrix density [kg/m3]; with fixedMass
+                                // the homogeneous particle's density
+        inclusion                // optional; absent = homogeneous
+        {
+            mode        fixedMass;  // densityRatio | massRatio | fixedMass
+            massRatio   0.05;       // dm_s/m_e [-] (massRatio, fixedMass)
+         // densityRatio 1.25;      // rho_s/rho_e [-] (densityRatio)
+            dsByDeq     0.15;       // inclusion diameter / dEq [-]
+            offsetBySemiAxes (0.8 0 0); // centre / (a1 a2 a3), body axes
+        }
+    }
+    \endverbatim
+
+    \table
+        Property  | Description                              | Required | Default
+        lambda    | aspect ratio a1/a3                       | yes      |
+        dEq       | volume-equivalent diameter [m]           | yes      |
+        rho       | matrix density [kg/m3]                   | yes      |
+        inclusion | inclusion sub-dictionary                 | no       | none
+    \endtable
+
+SourceFiles
+    ipeParticleType.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef ipeParticleType_H
+#define ipeParticleType_H
+
+#include "dictionary.H"
+#include "autoPtr.H"
+#include "ipe_evolve.h"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                       Class ipeParticleType Declaration
+\*---------------------------------------------------------------------------*/
+
+class ipeParticleType
+{
+    // Private data
+
+        //- Name of the type (its dictionary keyword)
+        word name_;
+
+        //- Everything the core derives from the parameters
+        ipe_body body_;
+
+        //- Integrator control for this type
+        ipe_control control_;
+
+
+public:
+
+    // Constructors
+
+        //- Construct from the type's dictionary and the cloud's integration
+        //  dictionary (method, model, tolerances)
+        ipeParticleType(const dictionary& dict, const dictionary& integrationDict);
+
+
+        //- Clone (for PtrList copies)
+        autoPtr<ipeParticleType> clone() const
+        {
+            return autoPtr<ipeParticleType>::New(*this);
+        }
+
+
+    // Member Functions
+
+        const word& name() const
+        {
+            return name_;
+        }
+
+        const ipe_body& body() const
+        {
+            return body_;
+        }
+
+        const ipe_control& control() const
+        {
+            return control_;
+        }
+
+        //- Set the model (the cloud's automatic model choice)
+        void setModel(const ipe_model model);
+
+        //- Throw FatalIOError naming the first entry of dict not in allowed
+        static void checkKeys(const dictionary& dict, const wordList& allowed);
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,130 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | ipe: inhomogeneous prolate ellipsoids for OpenFOAM
+   \\    /   O peration     |
+    \\  /    A nd           | SPDX-License-Identifier: GPL-3.0-or-later
+     \\/     M anipulation  |
+\*---------------------------------------------------------------------------*/
+
+#include "ipeWallSearch.H"
+#include "wallPolyPatch.H"
+#include "Pstream.H"
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::ipeWallSearch::ipeWallSearch(const polyMesh& mesh, const scalar reach)
+:
+    walls_(),
+    search_(),
+    nearWall_(mesh.nCells()),
+    reach_(reach)
+{
+    // Local wall faces as fan triangles from their first point (the face
+    // point order is kept by decomposePar, so the triangles are the same in
+    // serial and parallel)
+    DynamicList<point> localTri;
+    DynamicList<label> localRegion;
+    for (const polyPatch& pp : mesh.boundaryMesh())
+    {
+        if (!isA<wallPolyPatch>(pp))
+        {
+            continue;
+        }
+        const pointField& pts = pp.points();
+        for (const face& f : pp)
+        {
+            for (label i = 1; i + 1 < f.size(); ++i)
+            {
+                localTri.append(pts[f[0]]);
+                localTri.append(pts[f[i]]);
+                localTri.append(pts[f[i + 1]]);
+                localRegion.append(pp.index());
+            }
+        }
+    }
+
+    List<pointField> allTri(Pstream::nProcs());
+    List<labelList> allRegion(Pstream::nProcs());
+    allTri[Pstream::myProcNo()] = std::move(localTri);
+    allRegion[Pstream::myProcNo()] = std::move(localRegion);
+    Pstream::gatherList(allTri);
+    Pstream::scatterList(allTri);
+    Pstream::gatherList(allRegion);
+    Pstream::scatterList(allRegion);
+
+    label nTri = 0;
+    for (const labelList& r : allRegion)
+    {
+        nTri += r.size();
+    }
+    pointField points(3*nTri);
+    List<labelledTri> tris(nTri);
+    label t = 0;
+    forAll(allRegion, proci)
+    {
+        forAll(allRegion[proci], i)
+        {
+            for (label k = 0; k < 3; ++k)
+            {
+                points[3*t + k] = allTri[proci][3*i + k];
+            }
+            tris[t] = labelledTri(3*t, 3*t + 1, 3*t + 2, allRegion[proci][i]);
+            ++t;
+        }
+    }
+    walls_ = triSurface(tris, geometricSurfacePatchList(), points, true);
+
+    if (walls_.empty())
+    {
+        return; // no walls: nothing to intercept
+    }
+    search_.reset(new triSurfaceSearch(walls_));
+
+    // A particle at x in cell c with centre cc can touch a wall only if
+    // dist(cc, wall) <= reach + |x - cc| <= reach + (cell radius)
+    const pointField& cc = mesh.cellCentres();
+    const pointField& pts = mesh.points();
+    forAll(cc, celli)
+    {
+        scalar r = 0;
+        for (const label pointi : mesh.cellPoints(celli))
+        {
+            r = max(r, mag(pts[pointi] - cc[celli]));
+        }
+        const scalar dMax = reach_ + r;
+        const pointIndexHit hit =
+            search_().tree().findNearest(cc[celli], sqr(dMax));
+        if (hit.hit())
+        {
+            nearWall_.set(celli);
+        }
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::ipeWallSearch::nearest
+(
+    const point& x,
+    const scalar reach,
+    point& pw,
+    label& patchi
+) const
+{
+    if (!search_.valid())
+    {
+        return false;
+    }
+    const pointIndexHit hit = search_().tree().findNearest(x, sqr(reach));
+    if (!hit.hit())
+    {
+        return false;
+    }
+    pw = hit.hitPoint();
+    patchi = walls_[hit.index()].region();
+    return true;
+}
+
+
+// ************************************************************************* //
