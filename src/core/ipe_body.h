@@ -75,7 +75,8 @@ typedef struct
 } ipe_body;
 
 /* Validates p and fills b. Returns IPE_SUCCESS, IPE_WPROTRUDES (b is valid; the inclusion
- * sphere is not entirely inside the ellipsoid), or IPE_EINVAL / IPE_ENONFINITE with b
+ * sphere is not entirely inside the ellipsoid), or IPE_EINVAL (also for non-finite input;
+ * IPE_ENONFINITE only if a derived quantity overflows) with b
  * untouched and a message naming the parameter in msg (msg may be NULL; msglen bytes,
  * IPE_MSG_LEN is enough). Rejected: lambda < 1, non-positive or non-finite sizes and
  * densities, both or neither of d_eq and a3, an inclusion centre outside the ellipsoid,

@@ -18,6 +18,14 @@ void ipe_fluid_velocity(const ipe_fluid *f, const double x[3], double u[3])
     u[2] = f->u[2] + L[6] * d0 + L[7] * d1 + L[8] * d2;
 }
 
+void ipe_fluid_rotation(const ipe_fluid *f, double Omega[3])
+{
+    /* curl u = (L32 - L23, L13 - L31, L21 - L12) with L_ij = du_i/dx_j */
+    Omega[0] = 0.5 * (f->L[7] - f->L[5]);
+    Omega[1] = 0.5 * (f->L[2] - f->L[6]);
+    Omega[2] = 0.5 * (f->L[3] - f->L[1]);
+}
+
 int ipe_fluid_check(const ipe_fluid *f, char *msg, size_t msglen)
 {
     const char *bad = NULL;

@@ -30,6 +30,9 @@ typedef struct
 /* u(x) = u + L (x - x0) [m s^-1]. */
 void ipe_fluid_velocity(const ipe_fluid *f, const double x[3], double u[3]);
 
+/* Angular velocity of the fluid, half the vorticity: Omega = 1/2 curl u [rad s^-1] (lab). */
+void ipe_fluid_rotation(const ipe_fluid *f, double Omega[3]);
+
 /* IPE_SUCCESS, IPE_ENONFINITE (a NaN or Inf anywhere) or IPE_EINVAL (negative rho or mu,
  * or mu = 0 with rho > 0), with a message in msg (may be NULL). */
 int ipe_fluid_check(const ipe_fluid *f, char *msg, size_t msglen);

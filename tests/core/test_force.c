@@ -388,6 +388,27 @@ static void test_eq37_barycentre_velocity(void **state)
     }
 }
 
+/* Fluid angular velocity = half the vorticity (MODEL §4): simple shear u = (gd x2, 0, 0) turns
+ * at Omega = (0, 0, -gd/2); a solid-body rotation u = W x x at exactly W. */
+static void test_fluid_rotation_half_vorticity(void **state)
+{
+    (void)state;
+    ipe_fluid f;
+    memset(&f, 0, sizeof f);
+    f.L[1] = 726.0;
+    double Om[3];
+    ipe_fluid_rotation(&f, Om);
+    assert_true(Om[0] == 0.0 && Om[1] == 0.0 && fabs(Om[2] + 363.0) < 1e-12);
+    const double W[3] = {0.3, -1.7, 2.9};
+    memset(f.L, 0, sizeof f.L); /* L = [W]x: du_i/dx_j = eps_ikj W_k */
+    f.L[1] = -W[2], f.L[2] = W[1], f.L[3] = W[2], f.L[5] = -W[0], f.L[6] = -W[1], f.L[7] = W[0];
+    ipe_fluid_rotation(&f, Om);
+    for (int i = 0; i < 3; ++i)
+    {
+        assert_true(fabs(Om[i] - W[i]) < 1e-15);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -400,6 +421,7 @@ int main(void)
         cmocka_unit_test(test_A2_vacuum_loads),
         cmocka_unit_test(test_fluid_state_checks),
         cmocka_unit_test(test_eq37_barycentre_velocity),
+        cmocka_unit_test(test_fluid_rotation_half_vorticity),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -195,11 +195,7 @@ bool Foam::EllipsoidParcel<ParcelType>::move
             }
             if (cloud.omegaFromFluid())
             {
-                // Fluid angular velocity: half the vorticity
-                omega_ = 0.5*vector
-                (
-                    f.L[7] - f.L[5], f.L[2] - f.L[6], f.L[3] - f.L[1]
-                );
+                ipe_fluid_rotation(&f, omega_.data());
             }
             fate_ = fInFlight;
         }
