@@ -1,0 +1,170 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | ipe: inhomogeneous prolate ellipsoids for OpenFOAM
+   \\    /   O peration     |
+    \\  /    A nd           | SPDX-License-Identifier: GPL-3.0-or-later
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+Application
+    ipeSeedPatch
+
+Group
+    grpLagrangianUtilities
+
+Description
+    Writes N positions distributed uniformly by area over a patch, each
+    moved a small distance into its owner cell, as a vectorField for
+    manualInjection.
+
+    OpenFOAM's patchInjection draws its positions per processor, so they
+    change with the decomposition. ipeSeedPatch runs once on the
+    undecomposed mesh with the core's counter-based random numbers
+    (ipe_random.h): the file, and with it every injected position and
+    orientation, is the same however the case is later decomposed.
+
+Usage
+    \b ipeSeedPatch -patch \<name\> -n \<N\> [OPTIONS]
+
+      - \par -patch \<name\>
+        Patch to seed (required)
+
+      - \par -n \<N\>
+        Number of positions (required, > 0)
+
+      - \par -seed \<label\>
+        Key of the random sequence (default 1)
+
+      - \par -inset \<fraction\>
+        Distance into the domain as a fraction of the distance from the
+        face centre to its owner cell centre (default 0.05)
+
+      - \par -output \<file\>
+        Output file in constant/ (default ipeCloudPositions)
+
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "vectorIOField.H"
+#include "ipe_random.h"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Write positions uniformly distributed by area over a patch, for"
+        " manualInjection, independent of any later decomposition"
+    );
+    argList::noParallel();
+    argList::addOption("patch", "name", "Patch to seed");
+    argList::addOption("n", "N", "Number of positions");
+    argList::addOption("seed", "label", "Key of the random sequence (default 1)");
+    argList::addOption
+    (
+        "inset",
+        "fraction",
+        "Distance into the domain, fraction of face-to-cell-centre distance"
+        " (default 0.05)"
+    );
+    argList::addOption("output", "file", "Output in constant/ (default ipeCloudPositions)");
+
+    #include "setRootCase.H"
+    #include "createTime.H"
+    #include "createMesh.H"
+
+    if (!args.found("patch") || !args.found("n"))
+    {
+        FatalErrorInFunction
+            << "Options -patch and -n are required" << exit(FatalError);
+    }
+    const word patchName(args.get<word>("patch"));
+    const label n = args.get<label>("n");
+    const label seed = args.getOrDefault<label>("seed", 1);
+    const scalar inset = args.getOrDefault<scalar>("inset", 0.05);
+    const word output(args.getOrDefault<word>("output", "ipeCloudPositions"));
+
+    const label patchi = mesh.boundaryMesh().findPatchID(patchName);
+    if (patchi < 0)
+    {
+        FatalErrorInFunction
+            << "Unknown patch '" << patchName << "'; patches are "
+            << mesh.boundaryMesh().names() << exit(FatalError);
+    }
+    if (n <= 0 || !(inset > 0 && inset < 1))
+    {
+        FatalErrorInFunction
+            << "-n must be > 0 and -inset in (0, 1), got " << n << " and "
+            << inset << exit(FatalError);
+    }
+
+    // Fan triangles of the patch faces, in the mesh's face order, with their
+    // cumulative area
+    const polyPatch& pp = mesh.boundaryMesh()[patchi];
+    const pointField& pts = mesh.points();
+    const vectorField& Cf = mesh.faceCentres();
+    const vectorField& C = mesh.cellCentres();
+    DynamicList<label> triOwnerFace;
+    DynamicList<triFace> tris;
+    DynamicList<scalar> cumArea;
+    scalar area = 0;
+    forAll(pp, i)
+    {
+        const face& f = pp[i];
+        for (label k = 1; k + 1 < f.size(); ++k)
+        {
+            const triFace t(f[0], f[k], f[k + 1]);
+            area += t.mag(pts);
+            tris.append(t);
+            triOwnerFace.append(i);
+            cumArea.append(area);
+        }
+    }
+    if (tris.empty())
+    {
+        FatalErrorInFunction
+            << "Patch '" << patchName << "' has no faces" << exit(FatalError);
+    }
+
+    vectorIOField positions
+    (
+        IOobject
+        (
+            output,
+            runTime.constant(),
+            mesh,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE
+        ),
+        n
+    );
+
+    uint64_t state = ipe_random_mix(uint64_t(seed));
+    for (label j = 0; j < n; ++j)
+    {
+        // Triangle by area, then a uniform point in it
+        const scalar a = area*ipe_random_uniform(&state);
+        label t = std::lower_bound(cumArea.begin(), cumArea.end(), a) - cumArea.begin();
+        t = min(t, tris.size() - 1);
+        const scalar r1 = Foam::sqrt(ipe_random_uniform(&state));
+        const scalar r2 = ipe_random_uniform(&state);
+        const triPointRef tri(tris[t].tri(pts));
+        const point x = (1 - r1)*tri.a() + r1*(1 - r2)*tri.b() + r1*r2*tri.c();
+
+        // Into the owner cell along the inward normal
+        const label facei = pp.start() + triOwnerFace[t];
+        const vector nIn = -pp.faceNormals()[triOwnerFace[t]];
+        const scalar depth = inset*mag((C[mesh.faceOwner()[facei]] - Cf[facei]) & nIn);
+        positions[j] = x + depth*nIn;
+    }
+
+    positions.write();
+    Info<< "Wrote " << n << " positions on patch " << patchName << " (area "
+        << area << " m2, seed " << seed << ") to " << positions.objectPath()
+        << nl << "End" << endl;
+
+    return 0;
+}
+
+
+// ************************************************************************* //
