@@ -133,10 +133,27 @@ void Foam::EllipsoidCloud<CloudType>::readSettings()
 
 
 template<class CloudType>
-void Foam::EllipsoidCloud<CloudType>::checkInjectionModels() const
+void Foam::EllipsoidCloud<CloudType>::checkSubModels() const
 {
-    const dictionary& inj =
-        this->subModelProperties().subDict("injectionModels");
+    // Forces and dispersion of KinematicCloud would be silently unused: the
+    // C core computes every force and torque
+    const dictionary& sub = this->subModelProperties();
+    if (!sub.subDict("particleForces").empty())
+    {
+        FatalIOErrorInFunction(sub)
+            << "subModels.particleForces in " << sub.name() << " must be empty:"
+            << " ipe computes drag, gravity, buoyancy and torques in its core"
+            << exit(FatalIOError);
+    }
+    const word dispersion(sub.get<word>("dispersionModel"));
+    if (dispersion != "none")
+    {
+        FatalIOErrorInFunction(sub)
+            << "subModels.dispersionModel in " << sub.name() << " is '"
+            << dispersion << "': ipe supports none" << exit(FatalIOError);
+    }
+
+    const dictionary& inj = sub.subDict("injectionModels");
     for (const entry& e : inj)
     {
         if (!e.isDict())
@@ -327,7 +344,7 @@ Foam::EllipsoidCloud<CloudType>::EllipsoidCloud
 
     if (this->solution().active())
     {
-        checkInjectionModels();
+        checkSubModels();
 
         if (interception_)
         {

@@ -81,7 +81,8 @@ Usage
     atolAngle [rad] (1e-3), maxSubStep [s], fixedSubStep [s].
 
     Every injection model must use parcelBasisType fixed with nParticle 1;
-    wall patches must stick (patchInteractionModel localInteraction or
+    particleForces must be empty and dispersionModel none (the core computes
+    all forces); wall patches must stick (patchInteractionModel localInteraction or
     standardWallInteraction with type stick).
 
 SourceFiles
@@ -186,8 +187,9 @@ private:
         //- Read the settings and the particle types
         void readSettings();
 
-        //- Check the injection models (fixed, nParticle 1)
-        void checkInjectionModels() const;
+        //- Check the submodels: no particle forces, no dispersion, injection
+        //  of single particles (parcelBasisType fixed, nParticle 1)
+        void checkSubModels() const;
 
         //- Update grad(U) (once for a frozen field)
         void updateGradU();
