@@ -16,6 +16,9 @@ Description
     on a frozen incompressible flow field with its own time step, as
     uncoupledKinematicParcelFoam does for kinematic parcels.
 
+    The run ends early, written, once every injection model has finished
+    and no parcel is in flight.
+
     Reads U from the start time, nu and rhoInf from
     constant/transportProperties, gravity from constant/g and the cloud from
     constant/<cloud>Properties.
@@ -56,7 +59,21 @@ int main(int argc, char *argv[])
         Info<< "Evolving " << cloud.name() << endl;
         cloud.evolve();
 
-        runTime.write();
+        if
+        (
+            cloud.injectionFinished(runTime.value())
+         && cloud.nInFlight() == 0
+         && !runTime.end()
+        )
+        {
+            Info<< "All parcels deposited, escaped or removed: stopping" << nl
+                << endl;
+            runTime.writeAndEnd();
+        }
+        else
+        {
+            runTime.write();
+        }
 
         runTime.printExecutionTime(Info);
     }

@@ -334,6 +334,7 @@ Foam::EllipsoidCloud<CloudType>::EllipsoidCloud
     frozenFlow_(frozenFlow),
     gradU_(),
     wallSearch_(),
+    frozenTd_(),
     injecting_(nullptr),
     work_{0, 0, 0}
 {
@@ -402,6 +403,7 @@ Foam::EllipsoidCloud<CloudType>::EllipsoidCloud
     frozenFlow_(c.frozenFlow_),
     gradU_(new volTensorField(c.gradU())),
     wallSearch_(),
+    frozenTd_(),
     injecting_(nullptr),
     injected0_(c.injected0_),
     escaped0_(c.escaped0_),
@@ -439,6 +441,7 @@ Foam::EllipsoidCloud<CloudType>::EllipsoidCloud
     frozenFlow_(c.frozenFlow_),
     gradU_(),
     wallSearch_(),
+    frozenTd_(),
     injecting_(nullptr),
     work_{0, 0, 0}
 {}
@@ -520,9 +523,50 @@ void Foam::EllipsoidCloud<CloudType>::evolve()
             removed_ = 0;
             escapedOnPatch_ = 0;
         }
-        typename parcelType::trackingData td(*this);
-        this->solve(*this, td);
+        if (frozenFlow_)
+        {
+            // The interpolators of a frozen field are built once
+            if (!frozenTd_.valid())
+            {
+                frozenTd_.reset(new typename parcelType::trackingData(*this));
+            }
+            this->solve(*this, frozenTd_());
+        }
+        else
+        {
+            typename parcelType::trackingData td(*this);
+            this->solve(*this, td);
+        }
     }
+}
+
+
+template<class CloudType>
+Foam::label Foam::EllipsoidCloud<CloudType>::nInFlight() const
+{
+    label n = 0;
+    for (const parcelType& p : *this)
+    {
+        if (p.active())
+        {
+            ++n;
+        }
+    }
+    return returnReduce(n, sumOp<label>());
+}
+
+
+template<class CloudType>
+bool Foam::EllipsoidCloud<CloudType>::injectionFinished(const scalar t) const
+{
+    for (const auto& inj : this->injectors())
+    {
+        if (t < inj.timeEnd())
+        {
+            return false;
+        }
+    }
+    return true;
 }
 
 

@@ -169,6 +169,9 @@ private:
         //- Wall search for interception
         autoPtr<ipeWallSearch> wallSearch_;
 
+        //- Tracking data (interpolators) kept for a frozen flow field
+        autoPtr<typename parcelType::trackingData> frozenTd_;
+
         //- The parcel being injected (its injection-time move is skipped)
         const parcelType* injecting_;
 
@@ -306,6 +309,12 @@ public:
 
             //- Print the cloud information and check the accounting
             void info();
+
+            //- Number of parcels in flight (all processors)
+            label nInFlight() const;
+
+            //- Has every injection model finished injecting by time t?
+            bool injectionFinished(const scalar t) const;
 
 };
 
