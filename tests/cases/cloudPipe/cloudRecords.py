@@ -2,8 +2,10 @@
 """cloudRecords.py: read an ipe cloud's log, lagrangian fields and patch records
 (tests/cases/cloudPipe check). Standard library only.
 
-  cloudRecords.py accounting LOG NINJECTED
-      checks the accounting block of EVERY time step of LOG: per type
+  cloudRecords.py accounting LOG NINJECTED [NBLOCKS]
+      checks the accounting block of EVERY time step of LOG (NBLOCKS blocks,
+      default: one per "Time = " line; a steady-mode cloud evolves only every
+      calcFrequency iterations): per type
       injected = in flight + deposited + escaped + removed, deposited =
       impaction + interception, injected = NINJECTED at every step; prints
       one summary line "steps S types T final <type>:<inj>,<fl>,<imp>,<int>,<esc>,<rem> ..."
@@ -121,16 +123,18 @@ def parse_log(log):
     return steps
 
 
-def cmd_accounting(log, ninj):
+def cmd_accounting(log, ninj, nblocks=None):
     ninj = int(ninj)
     steps = parse_log(log)
     ntime = sum(1 for line in open(log) if re.match(r"^Time = ", line))
+    if nblocks is not None:
+        ntime = int(nblocks)
     bad = 0
     if not steps:
         print("FAIL no accounting block in %s" % log)
         return 1
     if len(steps) != ntime:
-        print("FAIL %d accounting blocks for %d time steps" % (len(steps), ntime))
+        print("FAIL %d accounting blocks, expected %d" % (len(steps), ntime))
         bad += 1
     ntypes = len(steps[0][1])
     for time, types, _ in steps:
