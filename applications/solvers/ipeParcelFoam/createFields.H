@@ -23,6 +23,7 @@ if (nu.value() <= 0 || rhoInf.value() <= 0)
         << exit(FatalIOError);
 }
 
+// Written with the cloud, so that every written time is a complete restart
 Info<< "Reading field U\n" << endl;
 volVectorField U
 (
@@ -32,7 +33,7 @@ volVectorField U
         runTime.timeName(),
         mesh,
         IOobject::MUST_READ,
-        IOobject::NO_WRITE
+        IOobject::AUTO_WRITE
     ),
     mesh
 );
