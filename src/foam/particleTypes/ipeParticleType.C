@@ -10,6 +10,8 @@
 #include "ipeCoreStatus.H"
 #include "vector.H"
 
+#include <cstring>
+
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
 namespace
@@ -145,6 +147,10 @@ Foam::ipeParticleType::ipeParticleType
     {
         const int mm =
             ipe_model_from_name(model.c_str(), &control_.model, msg, sizeof msg);
+        if (mm < 0)
+        {
+            strncat(msg, ", or auto", sizeof msg - strlen(msg) - 1);
+        }
         ipeCheckIO(mm, msg, integrationDict, "model");
     }
     const word method

@@ -522,6 +522,7 @@ void Foam::EllipsoidCloud<CloudType>::evolve()
             escaped_ = 0;
             removed_ = 0;
             escapedOnPatch_ = 0;
+            work_ = ipe_counters{0, 0, 0};
         }
         if (frozenFlow_)
         {

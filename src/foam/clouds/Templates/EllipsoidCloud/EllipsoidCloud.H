@@ -80,6 +80,17 @@ Usage
     integration: method, model, rtol, atolPositionBySemiAxis (1e-3),
     atolAngle [rad] (1e-3), maxSubStep [s], fixedSubStep [s].
 
+    Deposition is counted by ipe's accounting lines in the log (and in the
+    cloud's output properties): impaction and interception. OpenFOAM's own
+    patch-interaction statistics ("stick") see only impaction, the centre
+    reaching a wall face, since interception happens away from any face.
+
+    Steady mode (transient no; maxTrackTime; calcFrequency): OpenFOAM's
+    injection models then also need a massFlowRate entry (any value: with
+    parcelBasisType fixed and nParticle 1 it does not change what is
+    injected); every evolution tracks a fresh cloud and its accounting starts
+    from zero.
+
     Every injection model must use parcelBasisType fixed with nParticle 1;
     particleForces must be empty and dispersionModel none (the core computes
     all forces); wall patches must stick (patchInteractionModel localInteraction or

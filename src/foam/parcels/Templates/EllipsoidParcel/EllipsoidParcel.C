@@ -258,7 +258,13 @@ bool Foam::EllipsoidParcel<ParcelType>::move
                   : 0;
                 if (dist <= reach)
                 {
-                    deposit(cloud, td, patchi, G + vector(c[0], c[1], c[2]), fInterception);
+                    // The touch is found at the end of the sub-step, when
+                    // the tip may already reach past the wall by up to a
+                    // step's displacement: record the tip projected onto
+                    // the tangent plane at the nearest wall point
+                    const vector n(d/dist);
+                    const point tip(G + vector(c[0], c[1], c[2]));
+                    deposit(cloud, td, patchi, tip + ((pw - tip) & n)*n, fInterception);
                 }
             }
         }
