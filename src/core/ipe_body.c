@@ -188,7 +188,7 @@ int ipe_body_init(ipe_body *b, const ipe_params *p, char *msg, size_t msglen)
                     rho_m = m_e / t.V;
                 }
                 dm_s = p->mass_ratio * m_e;
-                rho_s = rho_m + dm_s / Vs;
+                rho_s = dm_s == 0.0 ? rho_m : rho_m + dm_s / Vs; /* no 0/0 if Vs underflows */
                 if (rho_s < 0.0) {
                     return report(msg, msglen, IPE_EINVAL,
                                   "mass_ratio = %g: the inclusion density would be %g kg/m^3 < 0",
@@ -197,6 +197,19 @@ int ipe_body_init(ipe_body *b, const ipe_params *p, char *msg, size_t msglen)
                 break;
             default:
                 break;
+        }
+        /* A finite mass in a sphere whose volume underflows (or a huge density ratio): the
+         * density overflows; it is not covered by the check of the mass properties below. */
+        if (!isfinite(rho_s)) {
+            return p->inclusion == IPE_INCLUSION_DENSITY_RATIO
+                       ? report(msg, msglen, IPE_ENONFINITE,
+                                "rho_ratio = %g: the inclusion density rho_s = %g kg/m^3 "
+                                "overflows",
+                                p->rho_ratio, rho_s)
+                       : report(msg, msglen, IPE_ENONFINITE,
+                                "d_s = %g: the inclusion density rho_s = rho_e + dm_s / V_s = "
+                                "%g kg/m^3 overflows (sphere too small for its mass)",
+                                p->d_s, rho_s);
         }
     }
     t.rho_e = rho_m;

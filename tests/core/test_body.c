@@ -314,6 +314,34 @@ static void test_rejections(void **state)
     assert_true(b.rC_b[0] == 0.0 && b.m == b.m_e);
 }
 
+/* Found by tests/fuzz: an inclusion whose sphere volume underflows (d_s = 1e-160 m) got
+ * rho_s = dm_s / V_s = Inf (NaN with mass_ratio 0) and IPE_SUCCESS. Now IPE_ENONFINITE with
+ * the body untouched and a message naming the parameter; with no excess mass rho_s = rho_e. */
+static void test_overflowing_inclusion_density(void **state)
+{
+    (void)state;
+    const ipe_params ok = problem_settling_params(1.25);
+    ipe_params p;
+    ipe_body b, ref;
+    char msg[IPE_MSG_LEN];
+    memset(&b, 0xA5, sizeof b);
+    memcpy(&ref, &b, sizeof b);
+    p = ok, p.inclusion = IPE_INCLUSION_FIXED_MASS, p.mass_ratio = 1.67, p.d_s = 4.2e-160;
+    assert_int_equal(ipe_body_init(&b, &p, msg, sizeof msg), IPE_ENONFINITE);
+    assert_true(strstr(msg, "d_s = ") == msg);
+    assert_true(memcmp(&b, &ref, sizeof b) == 0);
+    p.inclusion = IPE_INCLUSION_MASS_RATIO;
+    assert_int_equal(ipe_body_init(&b, &p, msg, sizeof msg), IPE_ENONFINITE);
+    assert_true(memcmp(&b, &ref, sizeof b) == 0);
+    p = ok, p.rho_ratio = 1e308;
+    assert_int_equal(ipe_body_init(&b, &p, msg, sizeof msg), IPE_ENONFINITE);
+    assert_true(strstr(msg, "rho_ratio = ") == msg);
+    assert_true(memcmp(&b, &ref, sizeof b) == 0);
+    p = ok, p.inclusion = IPE_INCLUSION_MASS_RATIO, p.mass_ratio = 0.0, p.d_s = 4.2e-160;
+    assert_int_equal(ipe_body_init(&b, &p, msg, sizeof msg), IPE_SUCCESS);
+    assert_true(b.rho_s == b.rho_e && isfinite(b.rho_p));
+}
+
 /* Brute-force distance from y (body frame) to the surface (a1, a3, a3): a polar-azimuth grid
  * refined ten times around its best point. */
 static double brute_distance(double a1, double a3, const double y[3])
@@ -459,6 +487,7 @@ int main(void)
         cmocka_unit_test(test_inclusion_modes),
         cmocka_unit_test(test_cases_B_C_D_particles),
         cmocka_unit_test(test_rejections),
+        cmocka_unit_test(test_overflowing_inclusion_density),
         cmocka_unit_test(test_protrusion_warning),
         cmocka_unit_test(test_support_function),
     };
