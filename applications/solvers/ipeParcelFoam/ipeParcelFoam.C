@@ -69,6 +69,15 @@ int main(int argc, char *argv[])
             Info<< "All parcels deposited, escaped or removed: stopping" << nl
                 << endl;
             runTime.writeAndEnd();
+            // KinematicCloud writes its output properties (injection state,
+            // ipe's counts) only at write times it saw in postEvolve
+            cloud.outputProperties().writeObject
+            (
+                IOstream::ASCII,
+                IOstream::currentVersion,
+                runTime.writeCompression(),
+                true
+            );
         }
         else
         {

@@ -73,11 +73,12 @@ void Foam::ipeParticleType::checkKeys
 
 Foam::ipeParticleType::ipeParticleType
 (
+    const word& name,
     const dictionary& dict,
     const dictionary& integrationDict
 )
 :
-    name_(dict.dictName())
+    name_(name)
 {
     checkKeys(dict, {"lambda", "dEq", "rho", "inclusion"});
 

@@ -81,9 +81,14 @@ public:
 
     // Constructors
 
-        //- Construct from the type's dictionary and the cloud's integration
-        //  dictionary (method, model, tolerances)
-        ipeParticleType(const dictionary& dict, const dictionary& integrationDict);
+        //- Construct from the type's name and dictionary and the cloud's
+        //  integration dictionary (method, model, tolerances)
+        ipeParticleType
+        (
+            const word& name,
+            const dictionary& dict,
+            const dictionary& integrationDict
+        );
 
 
         //- Clone (for PtrList copies)

@@ -47,7 +47,7 @@ void Foam::EllipsoidCloud<CloudType>::readSettings()
                 << "Entry '" << e.keyword() << "' in " << typesDict.name()
                 << " is not a particle-type dictionary" << exit(FatalIOError);
         }
-        types_.append(new ipeParticleType(e.dict(), integ));
+        types_.append(new ipeParticleType(e.keyword(), e.dict(), integ));
     }
     if (types_.empty())
     {

@@ -1,0 +1,142 @@
+#!/usr/bin/env python3
+"""Sets up the particle run of the airwayBifurcation tutorial from
+particles/particleDict on the converged flow (standard library only).
+
+Usage: setup.py CASE RUN MODE
+    CASE  the flow case (mesh in constant/polyMesh, converged U in the latest
+          time, system/flowDict, log.checkMesh)
+    RUN   the particle case to create (its contents are replaced)
+    MODE  quick | full (the number of release positions)
+
+Writes RUN/{0/U, constant/{polyMesh, g, transportProperties,
+ipeCloudProperties, ipeCloudPositions}, system/{controlDict, fvSchemes,
+fvSolution}} and RUN/types.csv (type index, name, Stk, d_eq, lambda, mass
+ratio). The positions come from ipeSeedPatch on the undecomposed mesh, so
+they, and the orientations derived from them, do not depend on a later
+decomposition.
+"""
+import math
+import os
+import re
+import shutil
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+def entry(dict_file, key):
+    r = subprocess.run(["foamDictionary", "-entry", key, "-value", dict_file],
+                       capture_output=True, text=True)
+    if r.returncode != 0:
+        sys.exit("setup.py: no entry '%s' in %s" % (key, dict_file))
+    return r.stdout.strip()
+
+
+def tag(name):
+    """A type name without '.', OpenFOAM's dictionary scope separator."""
+    return name.replace(".", "p")
+
+
+def numbers(text):
+    return [float(x) for x in text.strip("()").split()]
+
+
+def main():
+    case, run, mode = sys.argv[1:4]
+    pdict = os.path.join(HERE, "particleDict")
+    flow = os.path.join(case, "system", "flowDict")
+    geom = os.path.join(case, "system", "geometryDict")
+    stks = numbers(entry(pdict, "Stk"))
+    lam = float(entry(pdict, "lambda"))
+    rho = float(entry(pdict, "rho"))
+    mhats = numbers(entry(pdict, "massRatios"))
+    ds = float(entry(pdict, "dsByDeq"))
+    offset = entry(pdict, "offsetBySemiAxes")
+    spheres = entry(pdict, "spheres") in ("yes", "on", "true")
+    seed = int(entry(pdict, "seed"))
+    npos = int(entry(pdict, mode + ".positions"))
+    nres = float(entry(pdict, "residenceTimes"))
+    dt = float(entry(pdict, "deltaT"))
+    rho_f = float(entry(pdict, "rhoInf"))
+    u_in = float(entry(flow, "Uin"))
+    nu = float(entry(flow, "nu"))
+    D = float(entry(geom, "D"))
+    mu = rho_f * nu
+
+    # Types: Eq. 13 inverted for d_eq
+    types = []
+    for stk in stks:
+        d = math.sqrt(18 * mu * D * stk / (rho * u_in))
+        for m in mhats:
+            types.append((tag("fibre_Stk%g_mhat%g" % (stk, m)), stk, d, lam, m))
+        if spheres:
+            types.append((tag("sphere_Stk%g" % stk), stk, d, 1.0, 0.0))
+    lines = []
+    for name, stk, d, l, m in types:
+        incl = ("" if m == 0 else
+                " inclusion { mode fixedMass; massRatio %g; dsByDeq %g; offsetBySemiAxes %s; }"
+                % (m, ds, offset))
+        lines.append("        %s { lambda %g; dEq %.10g; rho %g;%s }" % (name, l, d, rho, incl))
+
+    # The particle case
+    if os.path.isdir(run):
+        shutil.rmtree(run)
+    os.makedirs(os.path.join(run, "0"))
+    os.makedirs(os.path.join(run, "system"))
+    shutil.copytree(os.path.join(case, "constant", "polyMesh"),
+                    os.path.join(run, "constant", "polyMesh"))
+    times = sorted((t for t in os.listdir(case) if re.fullmatch(r"[0-9.eE+-]+", t)
+                    and os.path.isfile(os.path.join(case, t, "U"))), key=float)
+    shutil.copy(os.path.join(case, times[-1], "U"), os.path.join(run, "0", "U"))
+    for f in ("fvSolution", "flowDict", "geometryDict"):
+        shutil.copy(os.path.join(case, "system", f), os.path.join(run, "system", f))
+    with open(os.path.join(case, "system", "fvSchemes")) as f:
+        schemes = re.sub(r"(ddtSchemes\s*\{\s*default\s+)\w+", r"\1Euler", f.read())
+    with open(os.path.join(run, "system", "fvSchemes"), "w") as f:
+        f.write(schemes)
+    shutil.copy(os.path.join(HERE, "constant", "g"), os.path.join(run, "constant", "g"))
+    with open(os.path.join(run, "constant", "transportProperties"), "w") as f:
+        f.write('FoamFile { version 2.0; format ascii; class dictionary; object transportProperties; }\n'
+                'transportModel  Newtonian;\nnu              %g;\nrhoInf          %g;\n' % (nu, rho_f))
+
+    def fill(src, dst, subs):
+        with open(src) as f:
+            text = f.read()
+        for k, v in subs.items():
+            text = text.replace("@%s@" % k, v)
+        with open(dst, "w") as f:
+            f.write(text)
+
+    # Positions on the inlet, and the inlet area for the residence time (a
+    # provisional controlDict first: every OpenFOAM application needs one)
+    fill(os.path.join(HERE, "system", "controlDict"), os.path.join(run, "system", "controlDict"),
+         {"ENDTIME": "1", "DELTAT": "%g" % dt})
+    r = subprocess.run(["ipeSeedPatch", "-case", run, "-patch", "inlet", "-n", str(npos),
+                        "-seed", str(seed)], capture_output=True, text=True)
+    if r.returncode != 0:
+        sys.exit("setup.py: ipeSeedPatch failed:\n" + r.stdout[-2000:] + r.stderr[-2000:])
+    area = float(re.search(r"area ([0-9.eE+-]+) m2", r.stdout).group(1))
+    with open(os.path.join(case, "log.checkMesh")) as f:
+        volume = float(re.search(r"Total volume = ([0-9.eE+-]*[0-9])", f.read()).group(1))
+    t_res = volume / (u_in * area)
+    max_age = nres * t_res
+
+    fill(os.path.join(HERE, "constant", "ipeCloudProperties.template"),
+         os.path.join(run, "constant", "ipeCloudProperties"),
+         {"TYPES": "\n".join(lines), "RHO": "%g" % rho, "SEED": str(seed),
+          "MAXAGE": "%.6g" % max_age})
+    end = math.ceil(max_age / dt) * dt
+    fill(os.path.join(HERE, "system", "controlDict"), os.path.join(run, "system", "controlDict"),
+         {"ENDTIME": "%.6g" % end, "DELTAT": "%g" % dt})
+    with open(os.path.join(run, "types.csv"), "w") as f:
+        f.write("ptype,name,Stk,d_eq,lambda,mhat\n")
+        for i, (name, stk, d, l, m) in enumerate(types):
+            f.write("%d,%s,%g,%.6g,%g,%g\n" % (i, name, stk, d, l, m))
+    print("setup.py: %d types x %d positions = %d parcels; mean residence time V/Q = %.4g s"
+          " (V %.4g m3, inlet %.4g m2), maxAge %.4g s, flow step %g s"
+          % (len(types), npos, len(types) * npos, t_res, volume, area, max_age, dt))
+
+
+if __name__ == "__main__":
+    main()
