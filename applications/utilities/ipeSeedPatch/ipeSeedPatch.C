@@ -38,6 +38,11 @@ Usage
         Distance into the domain as a fraction of the distance from the
         face centre to its owner cell centre (default 0.05)
 
+      - \par -clearance \<distance\>
+        Keep the positions at least this far from the patch's edge, where
+        it meets the wall [m] (default 0): a particle of that half-length
+        released there cannot touch the wall at release
+
       - \par -output \<file\>
         Output file in constant/ (default ipeCloudPositions)
 
@@ -67,6 +72,12 @@ int main(int argc, char *argv[])
         "Distance into the domain, fraction of face-to-cell-centre distance"
         " (default 0.05)"
     );
+    argList::addOption
+    (
+        "clearance",
+        "distance",
+        "Smallest distance from the patch edge [m] (default 0)"
+    );
     argList::addOption("output", "file", "Output in constant/ (default ipeCloudPositions)");
 
     #include "setRootCase.H"
@@ -82,6 +93,7 @@ int main(int argc, char *argv[])
     const label n = args.get<label>("n");
     const label seed = args.getOrDefault<label>("seed", 1);
     const scalar inset = args.getOrDefault<scalar>("inset", 0.05);
+    const scalar clearance = args.getOrDefault<scalar>("clearance", 0);
     const word output(args.getOrDefault<word>("output", "ipeCloudPositions"));
 
     const label patchi = mesh.boundaryMesh().findPatchID(patchName);
@@ -91,11 +103,11 @@ int main(int argc, char *argv[])
             << "Unknown patch '" << patchName << "'; patches are "
             << mesh.boundaryMesh().names() << exit(FatalError);
     }
-    if (n <= 0 || !(inset > 0 && inset < 1))
+    if (n <= 0 || !(inset > 0 && inset < 1) || !(clearance >= 0))
     {
         FatalErrorInFunction
-            << "-n must be > 0 and -inset in (0, 1), got " << n << " and "
-            << inset << exit(FatalError);
+            << "-n must be > 0, -inset in (0, 1) and -clearance >= 0, got " << n
+            << ", " << inset << " and " << clearance << exit(FatalError);
     }
 
     // Fan triangles of the patch faces, in the mesh's face order, with their
@@ -139,7 +151,22 @@ int main(int argc, char *argv[])
         n
     );
 
+    // The patch's edge: its boundary edges (where it meets other patches)
+    const edgeList& edges = pp.edges();
+    const pointField& lp = pp.localPoints();
+    const auto edgeDistance = [&](const point& x)
+    {
+        scalar d = GREAT;
+        for (label e = pp.nInternalEdges(); e < edges.size(); ++e)
+        {
+            const linePointRef l(lp[edges[e][0]], lp[edges[e][1]]);
+            d = min(d, l.nearestDist(x).distance());
+        }
+        return d;
+    };
+
     uint64_t state = ipe_random_mix(uint64_t(seed));
+    label rejected = 0;
     for (label j = 0; j < n; ++j)
     {
         // Triangle by area, then a uniform point in it
@@ -150,6 +177,18 @@ int main(int argc, char *argv[])
         const scalar r2 = ipe_random_uniform(&state);
         const triPointRef tri(tris[t].tri(pts));
         const point x = (1 - r1)*tri.a() + r1*(1 - r2)*tri.b() + r1*r2*tri.c();
+        if (clearance > 0 && edgeDistance(x) < clearance)
+        {
+            // Too close to the wall: draw again (uniform over the rest)
+            if (++rejected > 100*n)
+            {
+                FatalErrorInFunction
+                    << "-clearance " << clearance << " leaves no room on patch "
+                    << patchName << exit(FatalError);
+            }
+            --j;
+            continue;
+        }
 
         // Into the owner cell along the inward normal
         const label facei = pp.start() + triOwnerFace[t];
@@ -160,7 +199,8 @@ int main(int argc, char *argv[])
 
     positions.write();
     Info<< "Wrote " << n << " positions on patch " << patchName << " (area "
-        << area << " m2, seed " << seed << ") to " << positions.objectPath()
+        << area << " m2, seed " << seed << ", clearance " << clearance
+        << " m, " << rejected << " draws rejected) to " << positions.objectPath()
         << nl << "End" << endl;
 
     return 0;

@@ -48,7 +48,7 @@ def correlations(stk, theta, re_number):
         zh = 0.000654 * math.exp(55.7 * stk ** 0.954) * re_number ** (1 / 3) * math.sin(theta)
     else:
         zh = (0.19 - 0.193 * math.exp(-9.5 * stk ** 1.565)) * re_number ** (1 / 3) * math.sin(theta)
-    return ys, zh
+    return ys, min(zh, 1.0)   # the fit exceeds 1 at large theta Stk
 
 
 def main():
@@ -81,6 +81,7 @@ def main():
             dep[p].append(contact[k])
             how[p][fate[k] - 1] += 1
 
+    series = {}
     with open(os.path.join(out, "DE.csv"), "w") as f:
         f.write("ptype,name,Stk,lambda,mhat,injected,deposited,impaction,interception,DE\n")
         print("%-26s %6s %6s %9s %7s" % ("type", "Stk", "inj", "deposited", "DE"))
@@ -91,6 +92,14 @@ def main():
             f.write("%d,%s,%g,%g,%g,%d,%d,%d,%d,%.6g\n"
                     % (i, name, stk, lam, m, n_inj, n_dep, how[i][0], how[i][1], de))
             print("%-26s %6g %6d %9d %7.4f" % (name, stk, n_inj, n_dep, de))
+            key = "spheres" if lam == 1 else "fibres_mhat%g" % m
+            series.setdefault(key.replace(".", "p"), []).append((stk, de))
+    # one file per curve (spheres, fibres_mhat0, fibres_mhat0p025, ...) for plotting
+    for key, rows in series.items():
+        with open(os.path.join(out, "DE_%s.csv" % key), "w") as f:
+            f.write("Stk,DE\n")
+            for stk, de in sorted(rows):
+                f.write("%g,%.6g\n" % (stk, de))
 
     with open(os.path.join(out, "correlations.csv"), "w") as f:
         f.write("Stk,YehSchum_theta30,YehSchum_theta60,Zhang_theta30,Zhang_theta60\n")

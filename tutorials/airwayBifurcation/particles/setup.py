@@ -112,8 +112,12 @@ def main():
     # provisional controlDict first: every OpenFOAM application needs one)
     fill(os.path.join(HERE, "system", "controlDict"), os.path.join(run, "system", "controlDict"),
          {"ENDTIME": "1", "DELTAT": "%g" % dt})
+    # no particle may touch the wall at release: keep the positions one
+    # largest semi-axis a1 = d_eq/2 lambda^(2/3) (MODEL 2) away from it
+    clearance = max(d / 2 * l ** (2.0 / 3.0) for _, _, d, l, _ in types)
     r = subprocess.run(["ipeSeedPatch", "-case", run, "-patch", "inlet", "-n", str(npos),
-                        "-seed", str(seed)], capture_output=True, text=True)
+                        "-seed", str(seed), "-clearance", "%.6g" % clearance],
+                       capture_output=True, text=True)
     if r.returncode != 0:
         sys.exit("setup.py: ipeSeedPatch failed:\n" + r.stdout[-2000:] + r.stderr[-2000:])
     area = float(re.search(r"area ([0-9.eE+-]+) m2", r.stdout).group(1))
@@ -133,9 +137,10 @@ def main():
         f.write("ptype,name,Stk,d_eq,lambda,mhat\n")
         for i, (name, stk, d, l, m) in enumerate(types):
             f.write("%d,%s,%g,%.6g,%g,%g\n" % (i, name, stk, d, l, m))
-    print("setup.py: %d types x %d positions = %d parcels; mean residence time V/Q = %.4g s"
-          " (V %.4g m3, inlet %.4g m2), maxAge %.4g s, flow step %g s"
-          % (len(types), npos, len(types) * npos, t_res, volume, area, max_age, dt))
+    print("setup.py: %d types x %d positions = %d parcels (at least %.3g m from the wall);"
+          " mean residence time V/Q = %.4g s (V %.4g m3, inlet %.4g m2), maxAge %.4g s,"
+          " flow step %g s" % (len(types), npos, len(types) * npos, clearance, t_res, volume,
+                               area, max_age, dt))
 
 
 if __name__ == "__main__":

@@ -1,0 +1,50 @@
+# shellcheck shell=bash
+#------------------------------------------------------------------------------
+# The particle stage of airwayBifurcation, sourced by Allrun: fibres and
+# spheres released on the inlet of the frozen flow, deposition efficiencies
+# and maps (CASES.md E). Uses: $mesh (quick|full|...), $nProcs, notTest.
+#------------------------------------------------------------------------------
+
+# stage particles: particles/setup.py -> particleRun/, ipeParcelFoam (with a
+# progress line), post-processing into particleRun/results and images/
+stageParticles() {
+    local mode=quick run=particleRun
+    [ "$mesh" = full ] && mode=full
+    python3 particles/setup.py . "$run" "$mode" || exit 1
+    (
+        cd "$run" || exit 1
+        if [ "$nProcs" -gt 1 ]; then
+            cp ../system/decomposeParDict system/
+            sed -i -e "s/^numberOfSubdomains[[:space:]].*/numberOfSubdomains $nProcs;/" \
+                -e "s/^\([[:space:]]*n[[:space:]]\{1,\}\)(.*/\1($nProcs 1 1);/" \
+                system/decomposeParDict
+            runApplication decomposePar -force || exit 1
+            mpirun --oversubscribe -np "$nProcs" ipeParcelFoam -parallel \
+                </dev/null >log.ipeParcelFoam 2>&1 &
+        else
+            ipeParcelFoam </dev/null >log.ipeParcelFoam 2>&1 &
+        fi
+        local pid=$!
+        # progress: one line every 10 s from the cloud's accounting block
+        while kill -0 "$pid" 2>/dev/null; do
+            sleep 10
+            awk '/^Time = /{t=$3} /ipe: injected/{n=0; inj=0; fl=0; dep=0; esc=0; rem=0; on=1; next}
+                 on && /^        [A-Za-z0-9_]+: [0-9]+ = /{inj+=$2; fl+=$4; dep+=$6; esc+=$(NF-2); rem+=$NF; next}
+                 on {on=0; line=sprintf("t = %s s: injected %d = in flight %d + deposited %d + escaped %d + removed %d", t, inj, fl, dep, esc, rem)}
+                 END {if (line) print "Allrun: particles: " line}' log.ipeParcelFoam
+        done
+        wait "$pid" || { tail -n 30 log.ipeParcelFoam >&2; echo "Allrun: ipeParcelFoam failed (see $PWD/log.ipeParcelFoam)" >&2; exit 1; }
+        grep -q '^End' log.ipeParcelFoam || { echo "Allrun: ipeParcelFoam did not finish" >&2; exit 1; }
+        if [ "$nProcs" -gt 1 ]; then
+            runApplication reconstructPar -latestTime || exit 1
+        fi
+        python3 ../particles/postProcess.py . results | tee log.postProcess || exit 1
+    ) || exit 1
+    if notTest "$@" && command -v gnuplot >/dev/null; then
+        mkdir -p images
+        gnuplot -e "dir='$run/results'; mode='$mode'" particles/plotDE.gp &&
+            gnuplot -e "dir='$run/results'; mode='$mode'" particles/plotMaps.gp ||
+            echo "Allrun: gnuplot failed; the CSV files in $run/results are complete" >&2
+    fi
+    echo "Allrun: particles: DE table $run/results/DE.csv, maps $run/results/maps_*.csv"
+}
