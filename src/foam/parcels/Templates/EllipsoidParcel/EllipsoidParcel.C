@@ -187,6 +187,27 @@ bool Foam::EllipsoidParcel<ParcelType>::move
         f.rho = td.rhoInterp().interpolate(p.coordinates(), tetIs);
         f.mu = td.muInterp().interpolate(p.coordinates(), tetIs);
 
+        // A NaN or Inf in U (or rho, mu) must stop the run here, naming the
+        // parcel: the step would only fail as IPE_ESTEP after shrinking to
+        // h_min, and with FOAM_SIGFPE the comparisons below would trap first
+        {
+            char msg[IPE_MSG_LEN];
+            const int fstatus = ipe_fluid_check(&f, msg, sizeof msg);
+            if (fstatus < 0)
+            {
+                ipeCheck
+                (
+                    fstatus,
+                    "parcel (origProc origId) = (" + Foam::name(p.origProc())
+                  + " " + Foam::name(p.origId()) + "), type " + ptype.name()
+                  + ", cell " + Foam::name(p.cell()) + ", t = "
+                  + cloud.db().time().timeName() + ": " + msg
+                  + " (the fields U, rho, mu interpolated at "
+                  + Foam::name(x) + ")"
+                );
+            }
+        }
+
         if (fate_ == fNew)
         {
             if (cloud.velocityFromFluid())
