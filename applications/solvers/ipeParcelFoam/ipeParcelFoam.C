@@ -47,6 +47,18 @@ int main(int argc, char *argv[])
 
     #include "setRootCase.H"
     #include "createTime.H"
+
+    // An endTime before the start would run no step and end as if complete
+    if (runTime.endTime().value() < runTime.startTime().value())
+    {
+        FatalIOErrorInFunction(runTime.controlDict())
+            << "endTime " << runTime.endTime().value()
+            << " is before the start time " << runTime.startTime().value()
+            << " (startFrom "
+            << runTime.controlDict().getOrDefault<word>("startFrom", "startTime")
+            << "): nothing would be computed" << exit(FatalIOError);
+    }
+
     #include "createMesh.H"
     #include "createFields.H"
 
@@ -66,6 +78,23 @@ int main(int argc, char *argv[])
          && !runTime.end()
         )
         {
+            // Nothing injected at all (no positions, no parcels): a run that
+            // would stop here, exit 0 and look complete, with zero deposits
+            label nAdded = 0;
+            for (const auto& inj : cloud.injectors())
+            {
+                nAdded += inj.parcelsAddedTotal();
+            }
+            if (nAdded == 0)
+            {
+                FatalErrorInFunction
+                    << "Cloud " << cloud.name() << ": injection is over at t = "
+                    << runTime.timeName() << " and no parcel was injected:"
+                    << " check the injection models (positionsFile, SOI,"
+                    << " duration, parcel counts) in "
+                    << cloud.particleProperties().objectPath()
+                    << exit(FatalError);
+            }
             Info<< "All parcels deposited, escaped or removed: stopping" << nl
                 << endl;
             runTime.writeAndEnd();
