@@ -568,7 +568,22 @@ static int build(const cfg *c, run_setup *r, char *err, size_t errlen)
     st = ipe_body_init(&r->b, &r->p, msg, sizeof msg);
     if (st < 0)
     {
-        snprintf(err, errlen, "particle: %s", msg);
+        /* the option that set the parameter the core's message starts with */
+        static const char *const opt[][2] = {
+            {"lambda", "--lambda"}, {"d_eq", "--d-eq/--a3"}, {"a3", "--a3"},
+            {"rho_e", "--rho-e"}, {"rho_ratio", "--rho-ratio"}, {"total mass", "--rho-ratio/--mass-ratio"}};
+        const char *o = NULL;
+        for (size_t i = 0; i < sizeof opt / sizeof opt[0] && !o; ++i)
+            if (!strncmp(msg, opt[i][0], strlen(opt[i][0])) && msg[strlen(opt[i][0])] == ' ')
+                o = opt[i][1];
+        if (!strncmp(msg, "r_s_b ", 6))
+            o = c->off_mode == OFF_ABS ? "--offset" : c->off_mode == OFF_AXES ? "--offset-axes"
+                                                                               : "--offset-deq";
+        else if (!strncmp(msg, "d_s ", 4))
+            o = c->ds_mode == DS_ABS ? "--d-s" : c->ds_mode == DS_DEQ ? "--d-s-deq" : "--rs";
+        else if (!strncmp(msg, "mass_ratio ", 11))
+            o = c->incl == INC_MASS_FIXED ? "--mass-ratio-fixed" : "--mass-ratio";
+        snprintf(err, errlen, "option %s: invalid particle: %s", o ? o : "(particle)", msg);
         return st;
     }
     r->protrudes = st == IPE_WPROTRUDES;
@@ -1602,6 +1617,7 @@ int main(int argc, char **argv)
         run_setup r;
         ipe_run_result res;
         char err[512] = "", tmp[1024], stmp[1024];
+        memset(&r, 0, sizeof r); /* r.t_ref > 0 once build() accepted the input */
         FILE *ts = NULL, *sf = stdout;
         double cpu = 0.0;
         int st;
@@ -1621,7 +1637,7 @@ int main(int argc, char **argv)
                 close_partial(ts, tmp, c.out, 0);
             if (r.t_ref > 0.0 && res.t > 0.0)
                 print_summary(stderr, &c, &r, &res, st, cpu);
-            return 1;
+            return r.t_ref > 0.0 ? 1 : 2; /* 2: the input was rejected (README) */
         }
         if (ts && close_partial(ts, tmp, c.out, 1))
             return 1;
