@@ -28,7 +28,7 @@
 #define M_PI 3.14159265358979323846
 #endif
 
-#define DEG (M_PI / 180.0)
+#define DEG        (M_PI / 180.0)
 #define MAX_SWEEPS 6
 #define MAX_VALUES 256
 
@@ -39,8 +39,7 @@ enum { INC_NONE, INC_RHO_RATIO, INC_MASS_RATIO, INC_MASS_FIXED };
 enum { DS_ABS, DS_DEQ, DS_A2 };
 enum { OFF_ABS, OFF_AXES, OFF_DEQ };
 
-typedef struct
-{
+typedef struct {
     /* scene */
     ipe_scene_kind kind;
     double gd;
@@ -121,8 +120,7 @@ static void cfg_default(cfg *c)
 /* ------------------------------------------------------------------------------------ */
 /* Option table: name, argument, unit, default, help                                      */
 
-typedef struct
-{
+typedef struct {
     const char *name, *arg, *unit, *def, *help;
 } opt_doc;
 
@@ -132,11 +130,13 @@ static const opt_doc opts[] = {
      "poiseuille (pipe along x1 through the origin, u1 = 2U(1 - r^2/R^2))"},
     {"shear-rate", "GD", "1/s", "726", "shear rate of the shear scene"},
     {"u0", "U1,U2,U3", "m/s", "0,0,0", "linear scene: velocity at the origin"},
-    {"grad", "L11,L12,...,L33", "1/s", "shear", "linear scene: constant velocity gradient "
+    {"grad", "L11,L12,...,L33", "1/s", "shear",
+     "linear scene: constant velocity gradient "
      "L_ij = du_i/dx_j, 9 values row-major (default: simple shear with --shear-rate)"},
     {"pipe-diameter", "D", "m", "4.2e-3", "Poiseuille pipe diameter"},
     {"pipe-velocity", "U", "m/s", "0.485", "Poiseuille mean (bulk) velocity"},
-    {"wall", "MODE", "-", "centre", "pipe wall contact: none | centre (G reaches the wall) | "
+    {"wall", "MODE", "-", "centre",
+     "pipe wall contact: none | centre (G reaches the wall) | "
      "surface (the ellipsoid touches it, interception)"},
     {"no-stop-at-wall", "", "-", "off", "record the wall contact but go on to --t-end"},
     {"rho-f", "RHO", "kg/m^3", "1.208", "fluid density (air, MODEL §6)"},
@@ -146,29 +146,37 @@ static const opt_doc opts[] = {
     {"lambda", "L", "-", "6", "aspect ratio a1/a3 (>= 1)"},
     {"d-eq", "D", "m", "1e-6", "volume-equivalent diameter 2 (a1 a2 a3)^(1/3)"},
     {"a3", "A", "m", "-", "short semi-axis (instead of --d-eq)"},
-    {"rho-e", "RHO", "kg/m^3", "2560", "matrix density (with --mass-ratio-fixed: density of "
+    {"rho-e", "RHO", "kg/m^3", "2560",
+     "matrix density (with --mass-ratio-fixed: density of "
      "the homogeneous reference particle)"},
-    {"rho-ratio", "R", "-", "1 (homogeneous)", "inclusion density ratio rho_s/rho_e, rho_e "
+    {"rho-ratio", "R", "-", "1 (homogeneous)",
+     "inclusion density ratio rho_s/rho_e, rho_e "
      "given (paper Sec. 3-4.2)"},
     {"mass-ratio", "M", "-", "-", "inclusion mass ratio dm_s/m_e, rho_e given (Sec. 4.3)"},
-    {"mass-ratio-fixed", "M", "-", "-", "mass ratio dm_s/m_e with the total mass held at the "
+    {"mass-ratio-fixed", "M", "-", "-",
+     "mass ratio dm_s/m_e with the total mass held at the "
      "homogeneous particle's, m_e = m/(1+M) (Sec. 4.4, 5)"},
     {"homogeneous", "", "-", "", "no inclusion (the default)"},
     {"d-s", "D", "m", "-", "inclusion diameter"},
     {"d-s-deq", "F", "-", "0.2", "inclusion diameter in units of d_eq"},
     {"r-s-a2", "F", "-", "-", "inclusion radius in units of a2 (paper Sec. 4.2)"},
     {"offset", "X1,X2,X3", "m", "-", "inclusion centre from G, body frame"},
-    {"offset-axes", "F1,F2,F3", "-", "0.8,0,0", "inclusion centre (F1 a1, F2 a2, F3 a3), body "
+    {"offset-axes", "F1,F2,F3", "-", "0.8,0,0",
+     "inclusion centre (F1 a1, F2 a2, F3 a3), body "
      "frame; one value F means (F a1, 0, 0)"},
-    {"offset-deq", "F1,F2,F3", "-", "-", "inclusion centre in units of d_eq, body frame "
+    {"offset-deq", "F1,F2,F3", "-", "-",
+     "inclusion centre in units of d_eq, body frame "
      "(paper Sec. 4.1: 0.6,0,0); one value F means (F d_eq, 0, 0)"},
     {"x0", "X1,X2,X3", "m", "0,0,0", "initial position of G"},
     {"euler", "P1,P2,P3", "deg", "-45,0,0", "initial z-x-z Euler angles (Eq. 10)"},
-    {"v0", "MODE|V1,V2,V3", "m/s", "rest", "initial velocity of G: rest | fluid (local u) | "
+    {"v0", "MODE|V1,V2,V3", "m/s", "rest",
+     "initial velocity of G: rest | fluid (local u) | "
      "inertia-free (local u + settling velocity) | a vector"},
-    {"w0", "MODE|W1,W2,W3", "rad/s", "rest", "initial angular velocity: rest | fluid (the "
+    {"w0", "MODE|W1,W2,W3", "rad/s", "rest",
+     "initial angular velocity: rest | fluid (the "
      "inertia-free value in the local fluid) | a vector"},
-    {"model", "NAME", "-", "coupled", "coupled | barycentre | decoupled | inertiaFree | auto "
+    {"model", "NAME", "-", "coupled",
+     "coupled | barycentre | decoupled | inertiaFree | auto "
      "(inertiaFree when tau_max <= --model-tol x the scene's time scale, MODEL §5)"},
     {"model-tol", "TOL", "-", "1e-3", "tolerance of --model auto"},
     {"model-scale", "T", "s", "1/|L|, else dt-out", "scene time scale of --model auto"},
@@ -176,12 +184,14 @@ static const opt_doc opts[] = {
     {"rtol", "TOL", "-", "1e-3", "relative tolerance on displacement and rotation per sub-step"},
     {"atol-x", "TOL", "m", "1e-3 a3", "absolute position tolerance"},
     {"atol-th", "TOL", "rad", "1e-3", "absolute orientation tolerance"},
-    {"h-fixed", "H", "s", "0 (adaptive)", "equal sub-steps of this size, no error control "
+    {"h-fixed", "H", "s", "0 (adaptive)",
+     "equal sub-steps of this size, no error control "
      "(rk4 needs it)"},
     {"h-max", "H", "s", "0 (none)", "largest sub-step"},
     {"max-steps", "N", "-", "1e7", "sub-step limit per run"},
     {"t-end", "T", "s", "1", "end time"},
-    {"t-hat-end", "T", "-", "-", "end time as t_hat = t v_t/d_eq (v_t of the homogeneous "
+    {"t-hat-end", "T", "-", "-",
+     "end time as t_hat = t v_t/d_eq (v_t of the homogeneous "
      "particle, Eq. 14); overrides --t-end"},
     {"t-gd-end", "T", "-", "-", "end time as t |gd| (shear scene); overrides --t-end"},
     {"dt-out", "DT", "s", "t_end/n-out", "output interval of the time series"},
@@ -189,18 +199,22 @@ static const opt_doc opts[] = {
     {"every-step", "", "-", "off", "also write a row after every accepted sub-step"},
     {"align-angle", "A", "deg", "1", "alignment event: angle between heavy end and g below A"},
     {"stop-at-align", "", "-", "off", "end the run at the alignment event"},
-    {"flip-normal", "N1,N2,N3|none", "-", "0,1,0", "a flip is a sign change of e1.N (long "
+    {"flip-normal", "N1,N2,N3|none", "-", "0,1,0",
+     "a flip is a sign change of e1.N (long "
      "axis through the flow direction)"},
     {"stop-after-flips", "N", "-", "0 (never)", "end the run after N flips"},
-    {"dth-max", "A", "rad", "0.5", "largest rotation per sub-step while flips are detected "
+    {"dth-max", "A", "rad", "0.5",
+     "largest rotation per sub-step while flips are detected "
      "(0 = no cap)"},
     {"out", "FILE", "-", "none", "CSV time series (written as FILE.partial, then renamed)"},
     {"summary", "FILE", "-", "stdout", "summary of events"},
-    {"sweep", "NAME=A:B:N|NAME=V1,V2,..", "-", "-", "repeatable; runs the Cartesian product; "
+    {"sweep", "NAME=A:B:N|NAME=V1,V2,..", "-", "-",
+     "repeatable; runs the Cartesian product; "
      "NAME: lambda d_eq rho_e rho_ratio mhat mhat_fixed ds (d_s/d_eq) rs (r_s/a2) offset "
      "(offset/a1 along axis 1) offset_deq phi1 phi2 phi3 (deg) shear_rate U t_end t_hat_end "
      "t_gd_end rtol h_fixed"},
-    {"study", "NAME", "-", "-", "preset: sec42 (Sec. 4.2 grid) | flip (Fig. 16a) | "
+    {"study", "NAME", "-", "-",
+     "preset: sec42 (Sec. 4.2 grid) | flip (Fig. 16a) | "
      "flip-offset (Fig. 16b) | mcrit (critical mass ratio in shear, per lambda) | pipe (Sec. "
      "4.4, both initial velocities)"},
     {"sweep-out", "FILE", "-", "sweep.csv", "one summary row per run of a sweep or study"},
@@ -213,14 +227,12 @@ static const opt_doc opts[] = {
 static void usage(FILE *fp)
 {
     int i;
-    fprintf(fp,
-            "Usage: ipeScene [OPTION VALUE]...\n"
-            "Runs one inhomogeneous prolate ellipsoid (or a sweep) through a mesh-free scene "
-            "with the ipe core.\nAll quantities SI unless stated; vectors as comma-separated "
-            "lists; --name=value also accepted.\n\n");
+    fprintf(fp, "Usage: ipeScene [OPTION VALUE]...\n"
+                "Runs one inhomogeneous prolate ellipsoid (or a sweep) through a mesh-free scene "
+                "with the ipe core.\nAll quantities SI unless stated; vectors as comma-separated "
+                "lists; --name=value also accepted.\n\n");
     fprintf(fp, "  %-44s %-8s %-18s %s\n", "option", "unit", "default", "meaning");
-    for (i = 0; i < N_OPTS; ++i)
-    {
+    for (i = 0; i < N_OPTS; ++i) {
         char left[96];
         snprintf(left, sizeof left, "--%s %s", opts[i].name, opts[i].arg);
         fprintf(fp, "  %-44s %-8s %-18s %s\n", left, opts[i].unit, opts[i].def, opts[i].help);
@@ -246,14 +258,12 @@ static int parse_double(const char *opt, const char *s, double *v)
 {
     char *end;
     double x;
-    if (!s || !*s)
-    {
+    if (!s || !*s) {
         fprintf(stderr, "ipeScene: option --%s needs a number\n", opt);
         return -1;
     }
     x = strtod(s, &end);
-    if (*end != '\0' || !isfinite(x))
-    {
+    if (*end != '\0' || !isfinite(x)) {
         fprintf(stderr, "ipeScene: option --%s: '%s' is not a finite number\n", opt, s);
         return -1;
     }
@@ -265,31 +275,25 @@ static int parse_list(const char *opt, const char *s, double *v, int nmax)
 {
     int n = 0;
     const char *p = s;
-    if (!s || !*s)
-    {
+    if (!s || !*s) {
         fprintf(stderr, "ipeScene: option --%s needs a value\n", opt);
         return -1;
     }
-    while (*p)
-    {
+    while (*p) {
         char *end;
         double x = strtod(p, &end);
-        if (end == p || !isfinite(x) || (*end != ',' && *end != '\0'))
-        {
-            fprintf(stderr, "ipeScene: option --%s: cannot read '%s' as a list of numbers\n",
-                    opt, s);
+        if (end == p || !isfinite(x) || (*end != ',' && *end != '\0')) {
+            fprintf(stderr, "ipeScene: option --%s: cannot read '%s' as a list of numbers\n", opt,
+                    s);
             return -1;
         }
-        if (n >= nmax)
-        {
-            fprintf(stderr, "ipeScene: option --%s: more than %d values in '%s'\n", opt, nmax,
-                    s);
+        if (n >= nmax) {
+            fprintf(stderr, "ipeScene: option --%s: more than %d values in '%s'\n", opt, nmax, s);
             return -1;
         }
         v[n++] = x;
         p = *end == ',' ? end + 1 : end;
-        if (*end == ',' && *p == '\0')
-        {
+        if (*end == ',' && *p == '\0') {
             fprintf(stderr, "ipeScene: option --%s: trailing comma in '%s'\n", opt, s);
             return -1;
         }
@@ -302,10 +306,8 @@ static int parse_vec3(const char *opt, const char *s, double v[3])
     int n = parse_list(opt, s, v, 3);
     if (n < 0)
         return -1;
-    if (n != 3)
-    {
-        fprintf(stderr, "ipeScene: option --%s needs 3 comma-separated values, got '%s'\n", opt,
-                s);
+    if (n != 3) {
+        fprintf(stderr, "ipeScene: option --%s needs 3 comma-separated values, got '%s'\n", opt, s);
         return -1;
     }
     return 0;
@@ -315,8 +317,7 @@ static int parse_positive(const char *opt, const char *s, double *v)
 {
     if (parse_double(opt, s, v))
         return -1;
-    if (!(*v > 0.0))
-    {
+    if (!(*v > 0.0)) {
         fprintf(stderr, "ipeScene: option --%s: %s must be > 0\n", opt, s);
         return -1;
     }
@@ -327,8 +328,7 @@ static int parse_nonneg(const char *opt, const char *s, double *v)
 {
     if (parse_double(opt, s, v))
         return -1;
-    if (!(*v >= 0.0))
-    {
+    if (!(*v >= 0.0)) {
         fprintf(stderr, "ipeScene: option --%s: %s must be >= 0\n", opt, s);
         return -1;
     }
@@ -339,14 +339,12 @@ static int parse_long(const char *opt, const char *s, long *v)
 {
     char *end;
     long x;
-    if (!s || !*s)
-    {
+    if (!s || !*s) {
         fprintf(stderr, "ipeScene: option --%s needs an integer\n", opt);
         return -1;
     }
     x = strtol(s, &end, 10);
-    if (*end != '\0' || x < 0)
-    {
+    if (*end != '\0' || x < 0) {
         fprintf(stderr, "ipeScene: option --%s: '%s' is not a non-negative integer\n", opt, s);
         return -1;
     }
@@ -357,17 +355,16 @@ static int parse_long(const char *opt, const char *s, long *v)
 /* ------------------------------------------------------------------------------------ */
 /* Sweeps                                                                                  */
 
-typedef struct
-{
+typedef struct {
     char name[32];
     int n;
     double v[MAX_VALUES];
 } sweep_var;
 
 static const char *const sweep_names[] = {
-    "lambda", "d_eq", "rho_e", "rho_ratio", "mhat", "mhat_fixed", "ds", "rs", "offset",
-    "offset_deq", "phi1", "phi2", "phi3", "shear_rate", "U", "t_end", "t_hat_end", "t_gd_end",
-    "rtol", "h_fixed", NULL};
+    "lambda", "d_eq",   "rho_e",      "rho_ratio", "mhat", "mhat_fixed", "ds",
+    "rs",     "offset", "offset_deq", "phi1",      "phi2", "phi3",       "shear_rate",
+    "U",      "t_end",  "t_hat_end",  "t_gd_end",  "rtol", "h_fixed",    NULL};
 
 static int sweep_name_ok(const char *n)
 {
@@ -382,15 +379,12 @@ static int parse_sweep(const char *s, sweep_var *sv)
 {
     const char *eq = strchr(s, '=');
     size_t len;
-    if (!eq)
-    {
-        fprintf(stderr, "ipeScene: option --sweep: '%s' is not NAME=A:B:N or NAME=V1,V2,..\n",
-                s);
+    if (!eq) {
+        fprintf(stderr, "ipeScene: option --sweep: '%s' is not NAME=A:B:N or NAME=V1,V2,..\n", s);
         return -1;
     }
     len = (size_t)(eq - s);
-    if (len == 0 || len >= sizeof sv->name)
-    {
+    if (len == 0 || len >= sizeof sv->name) {
         fprintf(stderr, "ipeScene: option --sweep: bad parameter name in '%s'\n", s);
         return -1;
     }
@@ -400,14 +394,12 @@ static int parse_sweep(const char *s, sweep_var *sv)
         strcpy(sv->name, "rho_ratio");
     if (strcmp(sv->name, "mass_ratio") == 0)
         strcpy(sv->name, "mhat");
-    if (!sweep_name_ok(sv->name))
-    {
+    if (!sweep_name_ok(sv->name)) {
         fprintf(stderr, "ipeScene: option --sweep: unknown parameter '%s' (see --help)\n",
                 sv->name);
         return -1;
     }
-    if (strchr(eq + 1, ':'))
-    {
+    if (strchr(eq + 1, ':')) {
         double a, b;
         long n;
         char *end;
@@ -480,16 +472,15 @@ static void apply_sweep(cfg *c, const char *name, double v)
 /* ------------------------------------------------------------------------------------ */
 /* Building the run                                                                        */
 
-typedef struct
-{
+typedef struct {
     ipe_params p;
     ipe_body b;
     ipe_scene sc;
     ipe_control ctl;
     ipe_state s0;
     ipe_run_opts ro;
-    double v_t;    /* Eq. 14 terminal velocity of the homogeneous reference particle [m/s] */
-    double t_ref;  /* d_eq / v_t [s] */
+    double v_t;   /* Eq. 14 terminal velocity of the homogeneous reference particle [m/s] */
+    double t_ref; /* d_eq / v_t [s] */
     int protrudes;
 } run_setup;
 
@@ -504,30 +495,27 @@ static int build(const cfg *c, run_setup *r, char *err, size_t errlen)
 
     memset(r, 0, sizeof *r);
     /* scene */
-    switch (c->kind)
-    {
-    case IPE_SCENE_VACUUM:
-        ipe_scene_vacuum(&r->sc, c->g);
-        break;
-    case IPE_SCENE_STILL:
-        ipe_scene_still(&r->sc, c->rho_f, mu, c->g);
-        break;
-    case IPE_SCENE_LINEAR:
-        if (c->have_grad)
-            ipe_scene_linear(&r->sc, c->rho_f, mu, c->g, c->u0, c->L);
-        else
-        {
-            ipe_scene_shear(&r->sc, c->rho_f, mu, c->g, c->gd);
-            memcpy(r->sc.u0, c->u0, sizeof r->sc.u0);
-        }
-        break;
-    case IPE_SCENE_POISEUILLE:
-        ipe_scene_poiseuille(&r->sc, c->rho_f, mu, c->g, c->D, c->U);
-        break;
+    switch (c->kind) {
+        case IPE_SCENE_VACUUM:
+            ipe_scene_vacuum(&r->sc, c->g);
+            break;
+        case IPE_SCENE_STILL:
+            ipe_scene_still(&r->sc, c->rho_f, mu, c->g);
+            break;
+        case IPE_SCENE_LINEAR:
+            if (c->have_grad)
+                ipe_scene_linear(&r->sc, c->rho_f, mu, c->g, c->u0, c->L);
+            else {
+                ipe_scene_shear(&r->sc, c->rho_f, mu, c->g, c->gd);
+                memcpy(r->sc.u0, c->u0, sizeof r->sc.u0);
+            }
+            break;
+        case IPE_SCENE_POISEUILLE:
+            ipe_scene_poiseuille(&r->sc, c->rho_f, mu, c->g, c->D, c->U);
+            break;
     }
     st = ipe_scene_check(&r->sc, msg, sizeof msg);
-    if (st != IPE_SUCCESS)
-    {
+    if (st != IPE_SUCCESS) {
         snprintf(err, errlen, "%s", msg);
         return st;
     }
@@ -543,42 +531,44 @@ static int build(const cfg *c, run_setup *r, char *err, size_t errlen)
     a[1] = a[2] = a3;
     {
         const double deq = c->a3 > 0.0 ? 2.0 * a3 * cbrt(c->lambda) : c->d_eq;
-        int homog = c->incl == INC_NONE || (c->incl == INC_RHO_RATIO && c->rho_ratio == 1.0) ||
-                    ((c->incl == INC_MASS_RATIO || c->incl == INC_MASS_FIXED) &&
-                     c->mass_ratio == 0.0);
-        r->p.inclusion = homog ? IPE_INCLUSION_NONE
+        int homog =
+            c->incl == INC_NONE || (c->incl == INC_RHO_RATIO && c->rho_ratio == 1.0) ||
+            ((c->incl == INC_MASS_RATIO || c->incl == INC_MASS_FIXED) && c->mass_ratio == 0.0);
+        r->p.inclusion = homog                       ? IPE_INCLUSION_NONE
                          : c->incl == INC_RHO_RATIO  ? IPE_INCLUSION_DENSITY_RATIO
                          : c->incl == INC_MASS_RATIO ? IPE_INCLUSION_MASS_RATIO
                                                      : IPE_INCLUSION_FIXED_MASS;
         r->p.rho_ratio = c->rho_ratio;
         r->p.mass_ratio = c->mass_ratio;
-        r->p.d_s = c->ds_mode == DS_ABS ? c->ds_val
+        r->p.d_s = c->ds_mode == DS_ABS   ? c->ds_val
                    : c->ds_mode == DS_DEQ ? c->ds_val * deq
                                           : 2.0 * c->ds_val * a[1];
         for (int i = 0; i < 3; ++i)
             r->p.r_s_b[i] = c->off_mode == OFF_ABS    ? c->off[i]
                             : c->off_mode == OFF_AXES ? c->off[i] * a[i]
                                                       : c->off[i] * deq;
-        if (homog)
-        {
+        if (homog) {
             r->p.d_s = 0.0;
             memset(r->p.r_s_b, 0, sizeof r->p.r_s_b);
         }
     }
     st = ipe_body_init(&r->b, &r->p, msg, sizeof msg);
-    if (st < 0)
-    {
+    if (st < 0) {
         /* the option that set the parameter the core's message starts with */
-        static const char *const opt[][2] = {
-            {"lambda", "--lambda"}, {"d_eq", "--d-eq/--a3"}, {"a3", "--a3"},
-            {"rho_e", "--rho-e"}, {"rho_ratio", "--rho-ratio"}, {"total mass", "--rho-ratio/--mass-ratio"}};
+        static const char *const opt[][2] = {{"lambda", "--lambda"},
+                                             {"d_eq", "--d-eq/--a3"},
+                                             {"a3", "--a3"},
+                                             {"rho_e", "--rho-e"},
+                                             {"rho_ratio", "--rho-ratio"},
+                                             {"total mass", "--rho-ratio/--mass-ratio"}};
         const char *o = NULL;
         for (size_t i = 0; i < sizeof opt / sizeof opt[0] && !o; ++i)
             if (!strncmp(msg, opt[i][0], strlen(opt[i][0])) && msg[strlen(opt[i][0])] == ' ')
                 o = opt[i][1];
         if (!strncmp(msg, "r_s_b ", 6))
-            o = c->off_mode == OFF_ABS ? "--offset" : c->off_mode == OFF_AXES ? "--offset-axes"
-                                                                               : "--offset-deq";
+            o = c->off_mode == OFF_ABS    ? "--offset"
+                : c->off_mode == OFF_AXES ? "--offset-axes"
+                                          : "--offset-deq";
         else if (!strncmp(msg, "d_s ", 4))
             o = c->ds_mode == DS_ABS ? "--d-s" : c->ds_mode == DS_DEQ ? "--d-s-deq" : "--rs";
         else if (!strncmp(msg, "mass_ratio ", 11))
@@ -606,21 +596,18 @@ static int build(const cfg *c, run_setup *r, char *err, size_t errlen)
     in.w_mode = c->w_mode;
     memcpy(in.w, c->w0, sizeof in.w);
     st = ipe_scene_initial_state(&r->sc, &r->b, &in, &r->s0, msg, sizeof msg);
-    if (st != IPE_SUCCESS)
-    {
+    if (st != IPE_SUCCESS) {
         snprintf(err, errlen, "%s", msg);
         return st;
     }
 
     /* control */
     ipe_control_default(&r->ctl, &r->b);
-    if (!strcmp(c->model, "auto"))
-    {
+    if (!strcmp(c->model, "auto")) {
         double scale = c->model_scale, e;
         ipe_model m;
         ipe_scene_sample(&r->sc, c->x0, 0.0, &f);
-        if (!(scale > 0.0))
-        {
+        if (!(scale > 0.0)) {
             double l2 = 0.0;
             for (int i = 0; i < 9; ++i)
                 l2 += f.L[i] * f.L[i];
@@ -629,29 +616,23 @@ static int build(const cfg *c, run_setup *r, char *err, size_t errlen)
         if (!(scale > 0.0))
             scale = c->dt_out > 0.0 ? c->dt_out : c->t_end / (double)(c->n_out ? c->n_out : 1);
         st = ipe_scales_select_model(&r->b, &f, scale, c->model_tol, &m, &e);
-        if (st != IPE_SUCCESS)
-        {
+        if (st != IPE_SUCCESS) {
             snprintf(err, errlen, "--model auto: cannot choose (%s)", ipe_status_name(st));
             return st;
         }
         r->ctl.model = m;
-    }
-    else
-    {
+    } else {
         st = ipe_model_from_name(c->model, &r->ctl.model, msg, sizeof msg);
-        if (st != IPE_SUCCESS)
-        {
+        if (st != IPE_SUCCESS) {
             snprintf(err, errlen, "option --model: %s", msg);
             return st;
         }
     }
     if (!strcmp(c->integrator, "default"))
         r->ctl.step = r->ctl.model == IPE_MODEL_INERTIA_FREE ? ipe_step_dopri5 : ipe_step_etd2;
-    else
-    {
+    else {
         st = ipe_step_from_name(c->integrator, &r->ctl.step, msg, sizeof msg);
-        if (st != IPE_SUCCESS)
-        {
+        if (st != IPE_SUCCESS) {
             snprintf(err, errlen, "option --integrator: %s", msg);
             return st;
         }
@@ -664,15 +645,13 @@ static int build(const cfg *c, run_setup *r, char *err, size_t errlen)
     r->ctl.h_max = c->h_max;
     if (c->max_steps > 0)
         r->ctl.max_steps = c->max_steps;
-    if (r->ctl.step->err_order == 0 && !(c->h_fixed > 0.0))
-    {
+    if (r->ctl.step->err_order == 0 && !(c->h_fixed > 0.0)) {
         snprintf(err, errlen, "option --integrator %s has no error estimate: give --h-fixed",
                  r->ctl.step->name);
         return IPE_EINVAL;
     }
     st = ipe_control_check(&r->ctl, msg, sizeof msg);
-    if (st != IPE_SUCCESS)
-    {
+    if (st != IPE_SUCCESS) {
         snprintf(err, errlen, "%s", msg);
         return st;
     }
@@ -682,10 +661,8 @@ static int build(const cfg *c, run_setup *r, char *err, size_t errlen)
         double t_end = c->t_end;
         if (c->t_hat_end > 0.0)
             t_end = c->t_hat_end * r->t_ref;
-        if (c->t_gd_end > 0.0)
-        {
-            if (c->kind != IPE_SCENE_LINEAR || c->have_grad || c->gd == 0.0)
-            {
+        if (c->t_gd_end > 0.0) {
+            if (c->kind != IPE_SCENE_LINEAR || c->have_grad || c->gd == 0.0) {
                 snprintf(err, errlen, "option --t-gd-end needs the shear scene with gd != 0");
                 return IPE_EINVAL;
             }
@@ -710,8 +687,7 @@ static int build(const cfg *c, run_setup *r, char *err, size_t errlen)
 /* ------------------------------------------------------------------------------------ */
 /* Output                                                                                  */
 
-typedef struct
-{
+typedef struct {
     FILE *fp;
     double t_ref;
     int err;
@@ -727,10 +703,9 @@ static int write_row(void *user, const ipe_record *r)
                 "%.10e,%.8e,%.10e,%.10e,%.10e,%.12f,%.12f,%.12f,%.12f,%.8e,%.8e,%.8e,%.8e,%.8e,"
                 "%.8e,%.10f,%.10f,%.10f,%.8f,%.10f,%.8e,%d\n",
                 r->t, r->t / w->t_ref, s->x[0], s->x[1], s->x[2], s->q[0], s->q[1], s->q[2],
-                s->q[3], s->v[0], s->v[1], s->v[2], s->w[0], s->w[1], s->w[2], r->e1[0],
-                r->e1[1], r->e1[2], r->angle_g / DEG, r->e1[0],
-                isfinite(r->wall_gap) ? r->wall_gap : 0.0, r->event) < 0)
-    {
+                s->q[3], s->v[0], s->v[1], s->v[2], s->w[0], s->w[1], s->w[2], r->e1[0], r->e1[1],
+                r->e1[2], r->angle_g / DEG, r->e1[0], isfinite(r->wall_gap) ? r->wall_gap : 0.0,
+                r->event) < 0) {
         w->err = 1;
         return 1;
     }
@@ -752,15 +727,13 @@ static int close_partial(FILE *fp, const char *tmp, const char *name, int ok)
     int bad = ferror(fp);
     if (fclose(fp) != 0)
         bad = 1;
-    if (!ok || bad)
-    {
+    if (!ok || bad) {
         remove(tmp);
         if (bad)
             fprintf(stderr, "ipeScene: error writing '%s'\n", name);
         return -1;
     }
-    if (rename(tmp, name) != 0)
-    {
+    if (rename(tmp, name) != 0) {
         fprintf(stderr, "ipeScene: cannot rename '%s' to '%s'\n", tmp, name);
         remove(tmp);
         return -1;
@@ -770,14 +743,19 @@ static int close_partial(FILE *fp, const char *tmp, const char *name, int ok)
 
 static const char *stop_name(ipe_stop s)
 {
-    switch (s)
-    {
-    case IPE_STOP_END: return "end";
-    case IPE_STOP_WALL: return "wall";
-    case IPE_STOP_ALIGN: return "aligned";
-    case IPE_STOP_FLIPS: return "flips";
-    case IPE_STOP_CALLBACK: return "callback";
-    default: return "error";
+    switch (s) {
+        case IPE_STOP_END:
+            return "end";
+        case IPE_STOP_WALL:
+            return "wall";
+        case IPE_STOP_ALIGN:
+            return "aligned";
+        case IPE_STOP_FLIPS:
+            return "flips";
+        case IPE_STOP_CALLBACK:
+            return "callback";
+        default:
+            return "error";
     }
 }
 
@@ -794,12 +772,11 @@ static void print_summary(FILE *fp, const cfg *c, const run_setup *r, const ipe_
     have_scales = f.mu > 0.0 && ipe_scales_compute(&r->b, &f, &scl) == IPE_SUCCESS;
     fprintf(fp, "# ipeScene summary\n");
     fprintf(fp, "scene = %s\n", ipe_scene_kind_name(r->sc.kind));
-    fprintf(fp, "model = %s\nintegrator = %s\n", ipe_model_name(r->ctl.model),
-            r->ctl.step->name);
-    fprintf(fp, "lambda = %.6g\nd_eq = %.6e m\na = %.6e, %.6e, %.6e m\n", r->b.lambda,
-            r->b.d_eq, r->b.a[0], r->b.a[1], r->b.a[2]);
-    fprintf(fp, "m = %.6e kg\nrho_p = %.6g kg/m^3\nrC_b = %.6e, %.6e, %.6e m\n", r->b.m,
-            r->b.rho_p, r->b.rC_b[0], r->b.rC_b[1], r->b.rC_b[2]);
+    fprintf(fp, "model = %s\nintegrator = %s\n", ipe_model_name(r->ctl.model), r->ctl.step->name);
+    fprintf(fp, "lambda = %.6g\nd_eq = %.6e m\na = %.6e, %.6e, %.6e m\n", r->b.lambda, r->b.d_eq,
+            r->b.a[0], r->b.a[1], r->b.a[2]);
+    fprintf(fp, "m = %.6e kg\nrho_p = %.6g kg/m^3\nrC_b = %.6e, %.6e, %.6e m\n", r->b.m, r->b.rho_p,
+            r->b.rC_b[0], r->b.rC_b[1], r->b.rC_b[2]);
     fprintf(fp, "dm_s/m_e = %.6g\nrho_s/rho_e = %.6g\n", r->b.m_e > 0 ? r->b.dm_s / r->b.m_e : 0,
             r->b.rho_e > 0 ? r->b.rho_s / r->b.rho_e : 0);
     if (r->protrudes)
@@ -818,8 +795,7 @@ static void print_summary(FILE *fp, const cfg *c, const run_setup *r, const ipe_
             res->s.q[3]);
     fprintf(fp, "v_final = %.8e, %.8e, %.8e m/s\n", res->s.v[0], res->s.v[1], res->s.v[2]);
     fprintf(fp, "w_final = %.8e, %.8e, %.8e rad/s\n", res->s.w[0], res->s.w[1], res->s.w[2]);
-    fprintf(fp, "e1_final = %.8f, %.8f, %.8f\ncos_x1_final = %.8f\n", e1[0], e1[1], e1[2],
-            e1[0]);
+    fprintf(fp, "e1_final = %.8f, %.8f, %.8f\ncos_x1_final = %.8f\n", e1[0], e1[1], e1[2], e1[0]);
     fprintf(fp, "angle_g_final = %.6f deg\nangle_g_min = %.6f deg\n",
             ipe_scene_angle_to_gravity(&r->b, res->s.q, r->sc.g) / DEG, res->angle_g_min / DEG);
     fprintf(fp, "n_flips = %d\nt_flip =", res->n_flips);
@@ -828,8 +804,8 @@ static void print_summary(FILE *fp, const cfg *c, const run_setup *r, const ipe_
     fprintf(fp, " s\nt_rot = %.10e s   # full rotation: flips k..k+2\n", res->t_rot);
     if (c->kind == IPE_SCENE_LINEAR && !c->have_grad)
         fprintf(fp, "t_rot_gd = %.6f   # t_rot |gd|\n", res->t_rot * fabs(c->gd));
-    fprintf(fp, "aligned = %d\nt_align = %.10e s\nt_hat_align = %.4f\n", res->aligned,
-            res->t_align, res->t_align / r->t_ref);
+    fprintf(fp, "aligned = %d\nt_align = %.10e s\nt_hat_align = %.4f\n", res->aligned, res->t_align,
+            res->t_align / r->t_ref);
     fprintf(fp, "wall = %d\nt_wall = %.10e s\nx_wall = %.10e, %.10e, %.10e m\n", res->wall,
             res->t_wall, res->x_wall[0], res->x_wall[1], res->x_wall[2]);
     fprintf(fp, "x_hat_wall = %.4f, %.4f, %.4f\n", res->x_wall[0] / r->b.d_eq,
@@ -853,9 +829,8 @@ static void sweep_row(FILE *fp, const cfg *c, const run_setup *r, const ipe_run_
     fprintf(fp,
             "%s,%s,%.10e,%.6f,%.10e,%.10e,%.10e,%.6f,%.6f,%.8f,%.6f,%d,%.10e,%.10e,%.6f,%d,"
             "%.10e,%.4f,%d,%.10e,%.10e,%.10e,%.10e,%.6f,%ld,%ld,%.6e,%.6e,%d\n",
-            ipe_status_name(status), stop_name(res->stop), res->t, res->t / r->t_ref,
-            res->s.x[0], res->s.x[1], res->s.x[2], res->s.x[0] / r->b.d_eq,
-            res->s.x[1] / r->b.d_eq, e1[0],
+            ipe_status_name(status), stop_name(res->stop), res->t, res->t / r->t_ref, res->s.x[0],
+            res->s.x[1], res->s.x[2], res->s.x[0] / r->b.d_eq, res->s.x[1] / r->b.d_eq, e1[0],
             ipe_scene_angle_to_gravity(&r->b, res->s.q, r->sc.g) / DEG, res->n_flips,
             res->n_flips > 0 ? res->t_flip[0] : 0.0, res->t_rot,
             c->kind == IPE_SCENE_LINEAR ? res->t_rot * fabs(c->gd) : 0.0, res->aligned,
@@ -883,8 +858,7 @@ static int run_one(const cfg *c, run_setup *r, ipe_run_result *res, FILE *ts, ch
     c0 = clock();
     st = ipe_scene_run(&r->sc, &r->b, &r->ctl, &r->s0, &r->ro, res, err, errlen);
     *cpu = (double)(clock() - c0) / CLOCKS_PER_SEC;
-    if (w.err)
-    {
+    if (w.err) {
         snprintf(err, errlen, "error writing the time series");
         return IPE_EINVAL;
     }
@@ -921,8 +895,7 @@ static void study_common_shear(cfg *c)
 static int setup_study(const char *name, cfg *c, sweep_var *sv, int *nsv)
 {
     *nsv = 0;
-    if (!strcmp(name, "sec42"))
-    {
+    if (!strcmp(name, "sec42")) {
         /* CASES §B Sec. 4.2: cos(x1) at t_hat = 500, rho_ratio 1.5, phi1 = -45 deg */
         c->kind = IPE_SCENE_STILL;
         c->incl = INC_RHO_RATIO;
@@ -936,8 +909,7 @@ static int setup_study(const char *name, cfg *c, sweep_var *sv, int *nsv)
         parse_sweep("offset=0.1:0.9:9", &sv[(*nsv)++]);
         return 0;
     }
-    if (!strcmp(name, "flip"))
-    {
+    if (!strcmp(name, "flip")) {
         /* CASES §C, Fig. 16a: flip time vs mhat for lambda 10..25, d_s/d_eq 0.075..0.3 */
         study_common_shear(c);
         parse_sweep("lambda=10,15,20,25", &sv[(*nsv)++]);
@@ -945,16 +917,14 @@ static int setup_study(const char *name, cfg *c, sweep_var *sv, int *nsv)
         parse_sweep("mhat=0:0.2:41", &sv[(*nsv)++]);
         return 0;
     }
-    if (!strcmp(name, "flip-offset"))
-    {
+    if (!strcmp(name, "flip-offset")) {
         /* Fig. 16b: flip time vs mhat for inclusion offsets 0.5..0.9 a1, lambda 20 */
         study_common_shear(c);
         parse_sweep("offset=0.5,0.6,0.7,0.8,0.9", &sv[(*nsv)++]);
         parse_sweep("mhat=0:0.3:61", &sv[(*nsv)++]);
         return 0;
     }
-    if (!strcmp(name, "pipe"))
-    {
+    if (!strcmp(name, "pipe")) {
         /* CASES §D: lambda 14, a3 0.5 um, fixed total mass, x2(0) = -1.65 mm, phi1 = -90 */
         c->kind = IPE_SCENE_POISEUILLE;
         c->D = 4.2e-3;
@@ -975,7 +945,7 @@ static int setup_study(const char *name, cfg *c, sweep_var *sv, int *nsv)
         c->n_out = 0;
         c->dt_out = 0.0;
         c->wall = IPE_WALL_CENTRE; /* the paper's 3788 / 4846 d_eq (CASES §D) */
-        c->rtol = 1e-5; /* converged to 0.01 d_eq in x_hat1 at the wall */
+        c->rtol = 1e-5;            /* converged to 0.01 d_eq in x_hat1 at the wall */
         c->atol_x = 1e-5 * c->a3;
         c->atol_th = 1e-5;
         parse_sweep("mhat_fixed=0,0.025,0.05,0.1", &sv[(*nsv)++]);
@@ -1004,8 +974,7 @@ static int run_sweep(cfg *base, sweep_var *sv, int nsv, int pipe_both_inits)
     FILE *fp;
     char header[512] = "";
     clock_t c0 = clock();
-    for (i = 0; i < nsv; ++i)
-    {
+    for (i = 0; i < nsv; ++i) {
         total *= sv[i].n;
         strcat(header, sv[i].name);
         strcat(header, ",");
@@ -1014,16 +983,14 @@ static int run_sweep(cfg *base, sweep_var *sv, int nsv, int pipe_both_inits)
         strcat(header, "v0,");
     if (open_sweep_file(base, &fp, tmp, sizeof tmp, header))
         return 1;
-    for (k = 0; k < total * (pipe_both_inits ? 2 : 1); ++k)
-    {
+    for (k = 0; k < total * (pipe_both_inits ? 2 : 1); ++k) {
         cfg c = *base;
         run_setup r;
         ipe_run_result res;
         double cpu;
         long idx = pipe_both_inits ? k / 2 : k;
         int st;
-        for (i = nsv - 1; i >= 0; --i)
-        {
+        for (i = nsv - 1; i >= 0; --i) {
             const int j = (int)(idx % sv[i].n);
             idx /= sv[i].n;
             apply_sweep(&c, sv[i].name, sv[i].v[j]);
@@ -1036,8 +1003,7 @@ static int run_sweep(cfg *base, sweep_var *sv, int nsv, int pipe_both_inits)
         {
             long idx2 = pipe_both_inits ? k / 2 : k;
             double vals[MAX_SWEEPS];
-            for (i = nsv - 1; i >= 0; --i)
-            {
+            for (i = nsv - 1; i >= 0; --i) {
                 vals[i] = sv[i].v[idx2 % sv[i].n];
                 idx2 /= sv[i].n;
             }
@@ -1046,8 +1012,7 @@ static int run_sweep(cfg *base, sweep_var *sv, int nsv, int pipe_both_inits)
         }
         if (pipe_both_inits)
             fprintf(fp, "%s,", (k % 2) ? "fluid" : "rest");
-        if (st < 0 && r.t_ref == 0.0)
-        {
+        if (st < 0 && r.t_ref == 0.0) {
             /* build failed: an empty row with the status */
             fprintf(fp, "%s,build", ipe_status_name(st));
             for (i = 2; i < 29; ++i)
@@ -1057,8 +1022,7 @@ static int run_sweep(cfg *base, sweep_var *sv, int nsv, int pipe_both_inits)
             ++nfail;
             continue;
         }
-        if (st < 0)
-        {
+        if (st < 0) {
             fprintf(stderr, "ipeScene: sweep run %ld: %s\n", k, err);
             ++nfail;
         }
@@ -1068,8 +1032,8 @@ static int run_sweep(cfg *base, sweep_var *sv, int nsv, int pipe_both_inits)
         return 1;
     if (!base->quiet)
         printf("ipeScene: %ld runs (%d failed) in %.2f s CPU -> %s\n",
-               total * (pipe_both_inits ? 2 : 1), nfail,
-               (double)(clock() - c0) / CLOCKS_PER_SEC, name);
+               total * (pipe_both_inits ? 2 : 1), nfail, (double)(clock() - c0) / CLOCKS_PER_SEC,
+               name);
     return nfail ? 2 : 0;
 }
 
@@ -1084,8 +1048,7 @@ static int flips(cfg c, double m, int *ok)
     int st;
     apply_sweep(&c, "mhat", m);
     st = run_one(&c, &r, &res, NULL, err, sizeof err, &cpu);
-    if (st < 0)
-    {
+    if (st < 0) {
         fprintf(stderr, "ipeScene: mcrit run (mhat %g): %s\n", m, err);
         *ok = 0;
     }
@@ -1110,8 +1073,7 @@ static int run_mcrit(cfg *base, sweep_var *sv, int nsv)
     if (!fp)
         return 1;
     fprintf(fp, "lambda,mhat_crit_run,mhat_crit_inertia_free_analytic,t_obs\n");
-    for (i = 0; i < lam.n; ++i)
-    {
+    for (i = 0; i < lam.n; ++i) {
         cfg c = *base;
         double lo = 0.0, hi = 1.0, an = 0.0;
         run_setup r;
@@ -1119,8 +1081,7 @@ static int run_mcrit(cfg *base, sweep_var *sv, int nsv)
         c.lambda = lam.v[i];
         /* analytic value from the body's resistances */
         apply_sweep(&c, "mhat", 0.1);
-        if (build(&c, &r, err, sizeof err) >= 0)
-        {
+        if (build(&c, &r, err, sizeof err) >= 0) {
             const double mu = r.sc.mu, l2 = c.lambda * c.lambda;
             const double Cperp = mu * r.b.cr_b[1] / (1.0 + l2);
             const double gmag = sqrt(c.g[0] * c.g[0] + c.g[1] * c.g[1] + c.g[2] * c.g[2]);
@@ -1128,8 +1089,7 @@ static int run_mcrit(cfg *base, sweep_var *sv, int nsv)
         }
         if (flips(c, hi, &ok))
             hi = 4.0;
-        for (j = 0; j < 30 && hi - lo > 1e-4; ++j)
-        {
+        for (j = 0; j < 30 && hi - lo > 1e-4; ++j) {
             const double mid = 0.5 * (lo + hi);
             if (flips(c, mid, &ok))
                 lo = mid;
@@ -1160,9 +1120,8 @@ static int known(const char *n)
 
 static int is_flag(const char *n)
 {
-    return !strcmp(n, "no-stop-at-wall") || !strcmp(n, "homogeneous") ||
-           !strcmp(n, "every-step") || !strcmp(n, "stop-at-align") || !strcmp(n, "quiet") ||
-           !strcmp(n, "help");
+    return !strcmp(n, "no-stop-at-wall") || !strcmp(n, "homogeneous") || !strcmp(n, "every-step") ||
+           !strcmp(n, "stop-at-align") || !strcmp(n, "quiet") || !strcmp(n, "help");
 }
 
 int main(int argc, char **argv)
@@ -1174,20 +1133,19 @@ int main(int argc, char **argv)
     static char namebuf[128];
 
     cfg_default(&c);
-    for (i = 1; i < argc; ++i)
-    {
+    for (i = 1; i < argc; ++i) {
         const char *a = argv[i], *val = NULL, *n;
         const char *eq;
-        if (strncmp(a, "--", 2) != 0)
-        {
-            fprintf(stderr, "ipeScene: unexpected argument '%s' (options start with --; see "
-                            "--help)\n", a);
+        if (strncmp(a, "--", 2) != 0) {
+            fprintf(stderr,
+                    "ipeScene: unexpected argument '%s' (options start with --; see "
+                    "--help)\n",
+                    a);
             return 2;
         }
         n = a + 2;
         eq = strchr(n, '=');
-        if (eq)
-        {
+        if (eq) {
             size_t len = (size_t)(eq - n);
             if (len >= sizeof namebuf)
                 len = sizeof namebuf - 1;
@@ -1196,352 +1154,246 @@ int main(int argc, char **argv)
             n = namebuf;
             val = eq + 1;
         }
-        if (!known(n))
-        {
+        if (!known(n)) {
             fprintf(stderr, "ipeScene: unknown option '--%s' (see --help)\n", n);
             return 2;
         }
-        if (is_flag(n))
-        {
-            if (val)
-            {
+        if (is_flag(n)) {
+            if (val) {
                 fprintf(stderr, "ipeScene: option --%s takes no value\n", n);
                 return 2;
             }
-        }
-        else if (!val)
-        {
-            if (i + 1 >= argc)
-            {
+        } else if (!val) {
+            if (i + 1 >= argc) {
                 fprintf(stderr, "ipeScene: option --%s needs a value\n", n);
                 return 2;
             }
             val = argv[++i];
         }
-#define NUM(field) (parse_double(n, val, &(field)))
-#define POS(field) (parse_positive(n, val, &(field)))
+#define NUM(field)    (parse_double(n, val, &(field)))
+#define POS(field)    (parse_positive(n, val, &(field)))
 #define NONNEG(field) (parse_nonneg(n, val, &(field)))
-        if (!strcmp(n, "help"))
-        {
+        if (!strcmp(n, "help")) {
             usage(stdout);
             return 0;
-        }
-        else if (!strcmp(n, "scene"))
-        {
+        } else if (!strcmp(n, "scene")) {
             char msg[IPE_MSG_LEN];
-            if (ipe_scene_kind_from_name(val, &c.kind, msg, sizeof msg) != IPE_SUCCESS)
-            {
+            if (ipe_scene_kind_from_name(val, &c.kind, msg, sizeof msg) != IPE_SUCCESS) {
                 fprintf(stderr, "ipeScene: option --scene: %s\n", msg);
                 return 2;
             }
-        }
-        else if (!strcmp(n, "shear-rate"))
-        {
+        } else if (!strcmp(n, "shear-rate")) {
             if (NUM(c.gd))
                 return 2;
-        }
-        else if (!strcmp(n, "u0"))
-        {
+        } else if (!strcmp(n, "u0")) {
             if (parse_vec3(n, val, c.u0))
                 return 2;
-        }
-        else if (!strcmp(n, "grad"))
-        {
+        } else if (!strcmp(n, "grad")) {
             int k = parse_list(n, val, c.L, 9);
             if (k < 0)
                 return 2;
-            if (k != 9)
-            {
+            if (k != 9) {
                 fprintf(stderr, "ipeScene: option --grad needs 9 values, got %d\n", k);
                 return 2;
             }
             c.have_grad = 1;
-        }
-        else if (!strcmp(n, "pipe-diameter"))
-        {
+        } else if (!strcmp(n, "pipe-diameter")) {
             if (POS(c.D))
                 return 2;
-        }
-        else if (!strcmp(n, "pipe-velocity"))
-        {
+        } else if (!strcmp(n, "pipe-velocity")) {
             if (NUM(c.U))
                 return 2;
-        }
-        else if (!strcmp(n, "wall"))
-        {
+        } else if (!strcmp(n, "wall")) {
             if (!strcmp(val, "none"))
                 c.wall = IPE_WALL_NONE;
             else if (!strcmp(val, "centre") || !strcmp(val, "center"))
                 c.wall = IPE_WALL_CENTRE;
             else if (!strcmp(val, "surface"))
                 c.wall = IPE_WALL_SURFACE;
-            else
-            {
+            else {
                 fprintf(stderr, "ipeScene: option --wall: '%s' is not none, centre or surface\n",
                         val);
                 return 2;
             }
-        }
-        else if (!strcmp(n, "no-stop-at-wall"))
+        } else if (!strcmp(n, "no-stop-at-wall"))
             c.stop_at_wall = 0;
-        else if (!strcmp(n, "rho-f"))
-        {
+        else if (!strcmp(n, "rho-f")) {
             if (POS(c.rho_f))
                 return 2;
-        }
-        else if (!strcmp(n, "nu-f"))
-        {
+        } else if (!strcmp(n, "nu-f")) {
             if (POS(c.nu_f))
                 return 2;
             c.mu_f = 0.0;
-        }
-        else if (!strcmp(n, "mu-f"))
-        {
+        } else if (!strcmp(n, "mu-f")) {
             if (POS(c.mu_f))
                 return 2;
-        }
-        else if (!strcmp(n, "gravity"))
-        {
+        } else if (!strcmp(n, "gravity")) {
             if (parse_vec3(n, val, c.g))
                 return 2;
-        }
-        else if (!strcmp(n, "lambda"))
-        {
+        } else if (!strcmp(n, "lambda")) {
             if (NUM(c.lambda))
                 return 2;
-            if (c.lambda < 1.0)
-            {
+            if (c.lambda < 1.0) {
                 fprintf(stderr, "ipeScene: option --lambda: %s must be >= 1\n", val);
                 return 2;
             }
-        }
-        else if (!strcmp(n, "d-eq"))
-        {
+        } else if (!strcmp(n, "d-eq")) {
             if (POS(c.d_eq))
                 return 2;
             c.a3 = 0.0;
-        }
-        else if (!strcmp(n, "a3"))
-        {
+        } else if (!strcmp(n, "a3")) {
             if (POS(c.a3))
                 return 2;
-        }
-        else if (!strcmp(n, "rho-e"))
-        {
+        } else if (!strcmp(n, "rho-e")) {
             if (POS(c.rho_e))
                 return 2;
-        }
-        else if (!strcmp(n, "rho-ratio"))
-        {
+        } else if (!strcmp(n, "rho-ratio")) {
             if (NONNEG(c.rho_ratio))
                 return 2;
             c.incl = INC_RHO_RATIO;
-        }
-        else if (!strcmp(n, "mass-ratio"))
-        {
+        } else if (!strcmp(n, "mass-ratio")) {
             if (NUM(c.mass_ratio))
                 return 2;
             c.incl = INC_MASS_RATIO;
-        }
-        else if (!strcmp(n, "mass-ratio-fixed"))
-        {
+        } else if (!strcmp(n, "mass-ratio-fixed")) {
             if (NUM(c.mass_ratio))
                 return 2;
             c.incl = INC_MASS_FIXED;
-        }
-        else if (!strcmp(n, "homogeneous"))
+        } else if (!strcmp(n, "homogeneous"))
             c.incl = INC_NONE;
-        else if (!strcmp(n, "d-s"))
-        {
+        else if (!strcmp(n, "d-s")) {
             if (POS(c.ds_val))
                 return 2;
             c.ds_mode = DS_ABS;
-        }
-        else if (!strcmp(n, "d-s-deq"))
-        {
+        } else if (!strcmp(n, "d-s-deq")) {
             if (POS(c.ds_val))
                 return 2;
             c.ds_mode = DS_DEQ;
-        }
-        else if (!strcmp(n, "r-s-a2"))
-        {
+        } else if (!strcmp(n, "r-s-a2")) {
             if (POS(c.ds_val))
                 return 2;
             c.ds_mode = DS_A2;
-        }
-        else if (!strcmp(n, "offset") || !strcmp(n, "offset-axes") || !strcmp(n, "offset-deq"))
-        {
+        } else if (!strcmp(n, "offset") || !strcmp(n, "offset-axes") || !strcmp(n, "offset-deq")) {
             double v[3] = {0, 0, 0};
             int k = parse_list(n, val, v, 3);
             if (k < 0)
                 return 2;
-            if (k != 3 && !(k == 1 && strcmp(n, "offset") != 0))
-            {
+            if (k != 3 && !(k == 1 && strcmp(n, "offset") != 0)) {
                 fprintf(stderr, "ipeScene: option --%s needs 3 values%s, got '%s'\n", n,
                         strcmp(n, "offset") ? " (or 1)" : "", val);
                 return 2;
             }
             memcpy(c.off, v, sizeof c.off);
-            c.off_mode = !strcmp(n, "offset") ? OFF_ABS : !strcmp(n, "offset-axes") ? OFF_AXES
-                                                                                  : OFF_DEQ;
-        }
-        else if (!strcmp(n, "x0"))
-        {
+            c.off_mode = !strcmp(n, "offset")        ? OFF_ABS
+                         : !strcmp(n, "offset-axes") ? OFF_AXES
+                                                     : OFF_DEQ;
+        } else if (!strcmp(n, "x0")) {
             if (parse_vec3(n, val, c.x0))
                 return 2;
-        }
-        else if (!strcmp(n, "euler"))
-        {
+        } else if (!strcmp(n, "euler")) {
             if (parse_vec3(n, val, c.euler_deg))
                 return 2;
-        }
-        else if (!strcmp(n, "v0"))
-        {
+        } else if (!strcmp(n, "v0")) {
             if (!strcmp(val, "rest"))
                 c.v_mode = IPE_INIT_REST;
             else if (!strcmp(val, "fluid"))
                 c.v_mode = IPE_INIT_FLUID;
             else if (!strcmp(val, "inertia-free"))
                 c.v_mode = IPE_INIT_INERTIA_FREE;
-            else
-            {
+            else {
                 if (parse_vec3(n, val, c.v0))
                     return 2;
                 c.v_mode = IPE_INIT_GIVEN;
             }
-        }
-        else if (!strcmp(n, "w0"))
-        {
+        } else if (!strcmp(n, "w0")) {
             if (!strcmp(val, "rest"))
                 c.w_mode = IPE_INIT_REST;
             else if (!strcmp(val, "fluid") || !strcmp(val, "inertia-free"))
                 c.w_mode = IPE_INIT_FLUID;
-            else
-            {
+            else {
                 if (parse_vec3(n, val, c.w0))
                     return 2;
                 c.w_mode = IPE_INIT_GIVEN;
             }
-        }
-        else if (!strcmp(n, "model"))
-        {
+        } else if (!strcmp(n, "model")) {
             ipe_model m;
             char msg[IPE_MSG_LEN];
-            if (strcmp(val, "auto") && ipe_model_from_name(val, &m, msg, sizeof msg))
-            {
+            if (strcmp(val, "auto") && ipe_model_from_name(val, &m, msg, sizeof msg)) {
                 fprintf(stderr, "ipeScene: option --model: %s (or auto)\n", msg);
                 return 2;
             }
             snprintf(c.model, sizeof c.model, "%s", val);
-        }
-        else if (!strcmp(n, "model-tol"))
-        {
+        } else if (!strcmp(n, "model-tol")) {
             if (POS(c.model_tol))
                 return 2;
-        }
-        else if (!strcmp(n, "model-scale"))
-        {
+        } else if (!strcmp(n, "model-scale")) {
             if (POS(c.model_scale))
                 return 2;
-        }
-        else if (!strcmp(n, "integrator"))
-        {
+        } else if (!strcmp(n, "integrator")) {
             const ipe_step_type *t;
             char msg[IPE_MSG_LEN];
-            if (ipe_step_from_name(val, &t, msg, sizeof msg))
-            {
+            if (ipe_step_from_name(val, &t, msg, sizeof msg)) {
                 fprintf(stderr, "ipeScene: option --integrator: %s\n", msg);
                 return 2;
             }
             snprintf(c.integrator, sizeof c.integrator, "%s", val);
-        }
-        else if (!strcmp(n, "rtol"))
-        {
+        } else if (!strcmp(n, "rtol")) {
             if (POS(c.rtol))
                 return 2;
-        }
-        else if (!strcmp(n, "atol-x"))
-        {
+        } else if (!strcmp(n, "atol-x")) {
             if (POS(c.atol_x))
                 return 2;
-        }
-        else if (!strcmp(n, "atol-th"))
-        {
+        } else if (!strcmp(n, "atol-th")) {
             if (POS(c.atol_th))
                 return 2;
-        }
-        else if (!strcmp(n, "h-fixed"))
-        {
+        } else if (!strcmp(n, "h-fixed")) {
             if (POS(c.h_fixed))
                 return 2;
-        }
-        else if (!strcmp(n, "h-max"))
-        {
+        } else if (!strcmp(n, "h-max")) {
             if (POS(c.h_max))
                 return 2;
-        }
-        else if (!strcmp(n, "max-steps"))
-        {
+        } else if (!strcmp(n, "max-steps")) {
             if (parse_long(n, val, &c.max_steps))
                 return 2;
-        }
-        else if (!strcmp(n, "t-end"))
-        {
+        } else if (!strcmp(n, "t-end")) {
             if (POS(c.t_end))
                 return 2;
             c.t_hat_end = c.t_gd_end = 0.0;
-        }
-        else if (!strcmp(n, "t-hat-end"))
-        {
+        } else if (!strcmp(n, "t-hat-end")) {
             if (POS(c.t_hat_end))
                 return 2;
             c.t_gd_end = 0.0;
-        }
-        else if (!strcmp(n, "t-gd-end"))
-        {
+        } else if (!strcmp(n, "t-gd-end")) {
             if (POS(c.t_gd_end))
                 return 2;
             c.t_hat_end = 0.0;
-        }
-        else if (!strcmp(n, "dt-out"))
-        {
+        } else if (!strcmp(n, "dt-out")) {
             if (NONNEG(c.dt_out))
                 return 2;
-        }
-        else if (!strcmp(n, "n-out"))
-        {
+        } else if (!strcmp(n, "n-out")) {
             if (parse_long(n, val, &c.n_out))
                 return 2;
-        }
-        else if (!strcmp(n, "every-step"))
+        } else if (!strcmp(n, "every-step"))
             c.out_every_step = 1;
-        else if (!strcmp(n, "align-angle"))
-        {
+        else if (!strcmp(n, "align-angle")) {
             if (NONNEG(c.align_deg))
                 return 2;
-        }
-        else if (!strcmp(n, "stop-at-align"))
+        } else if (!strcmp(n, "stop-at-align"))
             c.stop_at_align = 1;
-        else if (!strcmp(n, "flip-normal"))
-        {
+        else if (!strcmp(n, "flip-normal")) {
             if (!strcmp(val, "none"))
                 memset(c.n_flip, 0, sizeof c.n_flip);
             else if (parse_vec3(n, val, c.n_flip))
                 return 2;
-        }
-        else if (!strcmp(n, "stop-after-flips"))
-        {
+        } else if (!strcmp(n, "stop-after-flips")) {
             long k;
             if (parse_long(n, val, &k))
                 return 2;
             c.stop_after_flips = (int)k;
-        }
-        else if (!strcmp(n, "dth-max"))
-        {
+        } else if (!strcmp(n, "dth-max")) {
             if (NONNEG(c.dth_max))
                 return 2;
-        }
-        else if (!strcmp(n, "out"))
+        } else if (!strcmp(n, "out"))
             c.out = val;
         else if (!strcmp(n, "summary"))
             c.summary = val;
@@ -1549,25 +1401,22 @@ int main(int argc, char **argv)
             c.sweep_out = val;
         else if (!strcmp(n, "quiet"))
             c.quiet = 1;
-        else if (!strcmp(n, "sweep"))
-        {
-            if (nsv >= MAX_SWEEPS)
-            {
+        else if (!strcmp(n, "sweep")) {
+            if (nsv >= MAX_SWEEPS) {
                 fprintf(stderr, "ipeScene: option --sweep: at most %d sweeps\n", MAX_SWEEPS);
                 return 2;
             }
             if (parse_sweep(val, &sv[nsv]))
                 return 2;
             ++nsv;
-        }
-        else if (!strcmp(n, "study"))
-        {
+        } else if (!strcmp(n, "study")) {
             study = val;
             if (strcmp(val, "sec42") && strcmp(val, "flip") && strcmp(val, "flip-offset") &&
-                strcmp(val, "mcrit") && strcmp(val, "pipe"))
-            {
-                fprintf(stderr, "ipeScene: option --study: unknown study '%s' (valid: sec42, "
-                                "flip, flip-offset, mcrit, pipe)\n", val);
+                strcmp(val, "mcrit") && strcmp(val, "pipe")) {
+                fprintf(stderr,
+                        "ipeScene: option --study: unknown study '%s' (valid: sec42, "
+                        "flip, flip-offset, mcrit, pipe)\n",
+                        val);
                 return 2;
             }
         }
@@ -1576,31 +1425,25 @@ int main(int argc, char **argv)
 #undef NONNEG
     }
 
-    if (study)
-    {
+    if (study) {
         /* a study sets its case, then the user's --sweep options are added (or, for mcrit,
          * replace the lambda list) */
         sweep_var ssv[MAX_SWEEPS];
         int nssv = 0, k;
-        if (!strcmp(study, "mcrit"))
-        {
+        if (!strcmp(study, "mcrit")) {
             study_common_shear(&c);
             return run_mcrit(&c, sv, nsv);
         }
         setup_study(study, &c, ssv, &nssv);
-        for (k = 0; k < nsv; ++k)
-        {
+        for (k = 0; k < nsv; ++k) {
             int j, replaced = 0;
             for (j = 0; j < nssv; ++j)
-                if (!strcmp(ssv[j].name, sv[k].name))
-                {
+                if (!strcmp(ssv[j].name, sv[k].name)) {
                     ssv[j] = sv[k];
                     replaced = 1;
                 }
-            if (!replaced)
-            {
-                if (nssv >= MAX_SWEEPS)
-                {
+            if (!replaced) {
+                if (nssv >= MAX_SWEEPS) {
                     fprintf(stderr, "ipeScene: too many sweeps with --study %s\n", study);
                     return 2;
                 }
@@ -1621,8 +1464,7 @@ int main(int argc, char **argv)
         FILE *ts = NULL, *sf = stdout;
         double cpu = 0.0;
         int st;
-        if (c.out)
-        {
+        if (c.out) {
             ts = open_partial(c.out, tmp, sizeof tmp);
             if (!ts)
                 return 1;
@@ -1630,8 +1472,7 @@ int main(int argc, char **argv)
                         "angle_g_deg,cos_x1,wall_gap,event\n");
         }
         st = run_one(&c, &r, &res, ts, err, sizeof err, &cpu);
-        if (st < 0)
-        {
+        if (st < 0) {
             fprintf(stderr, "ipeScene: %s\n", err[0] ? err : ipe_status_message(st));
             if (ts)
                 close_partial(ts, tmp, c.out, 0);
@@ -1641,8 +1482,7 @@ int main(int argc, char **argv)
         }
         if (ts && close_partial(ts, tmp, c.out, 1))
             return 1;
-        if (c.summary)
-        {
+        if (c.summary) {
             sf = open_partial(c.summary, stmp, sizeof stmp);
             if (!sf)
                 return 1;

@@ -37,10 +37,9 @@
 #endif
 
 #define AIR_RHO 1.208
-#define AIR_MU (1.208 * 1.491e-5)
+#define AIR_MU  (1.208 * 1.491e-5)
 
-typedef struct
-{
+typedef struct {
     const char *name;
     ipe_body b;
     ipe_scene sc;
@@ -69,8 +68,7 @@ static void make_case(bcase *c, int shear)
     p.d_eq = 1e-6;
     p.rho_e = 2560.0;
     p.r_s_b[0] = 0.8 * lambda * a3;
-    if (shear)
-    {
+    if (shear) {
         /* CASES §C: mhat 0.05, d_s 0.15 d_eq, gd 726, phi1 = +90, one full rotation */
         p.inclusion = IPE_INCLUSION_MASS_RATIO;
         p.mass_ratio = 0.05;
@@ -78,9 +76,7 @@ static void make_case(bcase *c, int shear)
         ipe_scene_shear(&c->sc, AIR_RHO, AIR_MU, g, 726.0);
         c->t_end = 0.2;
         c->name = "shear";
-    }
-    else
-    {
+    } else {
         /* CASES §B: rho_ratio 1.25, d_s 0.2 d_eq, phi1 = -45, t_hat = 200 */
         p.inclusion = IPE_INCLUSION_DENSITY_RATIO;
         p.rho_ratio = 1.25;
@@ -89,8 +85,7 @@ static void make_case(bcase *c, int shear)
         c->t_end = 200.0 * 1e-6 / 7.7426e-05;
         c->name = "settling";
     }
-    if (ipe_body_init(&c->b, &p, NULL, 0) < 0)
-    {
+    if (ipe_body_init(&c->b, &p, NULL, 0) < 0) {
         fprintf(stderr, "bench: body init failed\n");
         exit(1);
     }
@@ -112,8 +107,7 @@ static void make_case(bcase *c, int shear)
     c->tau_max = s.tau_max;
 }
 
-typedef struct
-{
+typedef struct {
     ipe_state s;
     long steps, rhs;
     double cpu;
@@ -132,8 +126,7 @@ static outcome run(const bcase *c, const ipe_step_type *t, ipe_model model, doub
     ipe_control_default(&ctl, &c->b);
     ctl.step = t;
     ctl.model = model;
-    if (rtol > 0.0)
-    {
+    if (rtol > 0.0) {
         ctl.rtol = rtol;
         ctl.atol_x = rtol * c->b.a[2];
         ctl.atol_th = rtol;
@@ -164,12 +157,10 @@ static double qangle(const double a[4], const double b[4])
     return 2.0 * atan2(sqrt(d[1] * d[1] + d[2] * d[2] + d[3] * d[3]), fabs(d[0]));
 }
 
-static void errors(const bcase *c, const ipe_state *ref, const outcome *o, double *ex,
-                   double *eth)
+static void errors(const bcase *c, const ipe_state *ref, const outcome *o, double *ex, double *eth)
 {
     double dx = 0.0, disp = 0.0;
-    for (int i = 0; i < 3; ++i)
-    {
+    for (int i = 0; i < 3; ++i) {
         dx += (o->s.x[i] - ref->x[i]) * (o->s.x[i] - ref->x[i]);
         disp += (ref->x[i] - c->s0.x[i]) * (ref->x[i] - c->s0.x[i]);
     }
@@ -186,16 +177,16 @@ static int repeats(double cpu1)
     return r < 1 ? 1 : r > 200 ? 200 : r;
 }
 
-static void row(FILE *fp, const bcase *c, const ipe_state *ref, const char *method,
-                ipe_model model, double rtol, double h, const outcome *o)
+static void row(FILE *fp, const bcase *c, const ipe_state *ref, const char *method, ipe_model model,
+                double rtol, double h, const outcome *o)
 {
     double ex, eth, e;
     const double hmean = o->steps > 0 ? c->t_end / (double)o->steps : 0.0;
     errors(c, ref, o, &ex, &eth);
     e = ex > eth ? ex : eth;
     fprintf(fp, "%s,%s,%.3e,%.6e,%.6e,%ld,%ld,%.6e,%.6e,%.6e,%.6e,%d\n", method,
-            ipe_model_name(model), rtol, h, (h > 0.0 ? h : hmean) / c->tau_min, o->steps,
-            o->rhs, o->cpu, ex, eth, e, (isfinite(e) && e < 1.0) ? 1 : 0);
+            ipe_model_name(model), rtol, h, (h > 0.0 ? h : hmean) / c->tau_min, o->steps, o->rhs,
+            o->cpu, ex, eth, e, (isfinite(e) && e < 1.0) ? 1 : 0);
     fflush(fp);
 }
 
@@ -234,8 +225,7 @@ static int stable_at(const bcase *c, const ipe_step_type *t, double h)
         vmax = sqrt(sl[0] * sl[0] + sl[1] * sl[1] + sl[2] * sl[2]);
     }
     return isfinite(vmax) && vmax < 1.0 &&
-           sqrt(res.s.w[0] * res.s.w[0] + res.s.w[1] * res.s.w[1] + res.s.w[2] * res.s.w[2]) <
-               1e3;
+           sqrt(res.s.w[0] * res.s.w[0] + res.s.w[1] * res.s.w[1] + res.s.w[2] * res.s.w[2]) < 1e3;
 }
 
 static double stability_limit(const bcase *c, const ipe_step_type *t, double hi)
@@ -245,8 +235,7 @@ static double stability_limit(const bcase *c, const ipe_step_type *t, double hi)
         return 0.0;
     if (stable_at(c, t, hi * c->tau_min))
         return hi;
-    for (int k = 0; k < 40; ++k)
-    {
+    for (int k = 0; k < 40; ++k) {
         const double mid = sqrt(lo * hi);
         if (stable_at(c, t, mid * c->tau_min))
             lo = mid;
@@ -266,23 +255,21 @@ int main(int argc, char **argv)
     stab = fopen(path, "w");
     snprintf(path, sizeof path, "%s/throughput.csv", dir);
     thr = fopen(path, "w");
-    if (!stab || !thr)
-    {
+    if (!stab || !thr) {
         fprintf(stderr, "bench: cannot write in %s\n", dir);
         return 1;
     }
     fprintf(stab, "case,method,tau_min_s,tau_max_s,h_stable_over_tau_min,note\n");
     fprintf(thr, "case,what,substeps,rhs,cpu_s,substeps_per_s,rhs_per_s\n");
 
-    for (int ci = 0; ci < 2; ++ci)
-    {
+    for (int ci = 0; ci < 2; ++ci) {
         bcase c;
         outcome ref, o;
         FILE *fp;
         double lim_rk4, lim_dp5;
         make_case(&c, ci == 1);
-        fprintf(stderr, "bench: case %s, t_end %.4g s, tau_min %.3e s, tau_max %.3e s\n",
-                c.name, c.t_end, c.tau_min, c.tau_max);
+        fprintf(stderr, "bench: case %s, t_end %.4g s, tau_min %.3e s, tau_max %.3e s\n", c.name,
+                c.t_end, c.tau_min, c.tau_max);
         snprintf(path, sizeof path, "%s/wp_%s.csv", dir, c.name);
         fp = fopen(path, "w");
         if (!fp)
@@ -295,8 +282,7 @@ int main(int argc, char **argv)
                 ref.cpu);
         {
             /* cross-check: rk4 at h = tau_min / 2 */
-            outcome x = run(&c, ipe_step_rk4, IPE_MODEL_COUPLED, 0.0, 0.5 * c.tau_min,
-                            c.t_end, 1);
+            outcome x = run(&c, ipe_step_rk4, IPE_MODEL_COUPLED, 0.0, 0.5 * c.tau_min, c.t_end, 1);
             double ex, eth;
             errors(&c, &ref.s, &x, &ex, &eth);
             fprintf(stderr, "bench: reference check rk4 h = tau_min/2: err_x %.2e err_th %.2e\n",
@@ -304,10 +290,9 @@ int main(int argc, char **argv)
         }
         /* rk4 fixed steps h = f tau_min */
         {
-            const double fs[] = {0.5, 1.0, 1.5, 2.0, 2.5, 2.7, 2.75, 2.8, 2.85, 3.0, 3.5, 5.0,
-                                 10.0};
-            for (size_t k = 0; k < sizeof fs / sizeof fs[0]; ++k)
-            {
+            const double fs[] = {0.5, 1.0,  1.5, 2.0, 2.5, 2.7, 2.75,
+                                 2.8, 2.85, 3.0, 3.5, 5.0, 10.0};
+            for (size_t k = 0; k < sizeof fs / sizeof fs[0]; ++k) {
                 const double h = fs[k] * c.tau_min;
                 if (quick && k % 3)
                     continue;
@@ -316,11 +301,9 @@ int main(int argc, char **argv)
             }
         }
         /* dopri5 and etd2, tolerances 1e-1 .. 1e-9 */
-        for (int m = 0; m < 2; ++m)
-        {
+        for (int m = 0; m < 2; ++m) {
             const ipe_step_type *t = m ? ipe_step_etd2 : ipe_step_dopri5;
-            for (int e = 1; e <= 9; ++e)
-            {
+            for (int e = 1; e <= 9; ++e) {
                 const double tol = pow(10.0, -e);
                 if (quick && e % 2 == 0)
                     continue;
@@ -334,8 +317,7 @@ int main(int argc, char **argv)
         /* etd2 at fixed huge steps: stable, tends to the inertia-free solution */
         {
             const double fs[] = {10.0, 100.0, 1e3, 1e4, 1e5, 1e6};
-            for (size_t k = 0; k < sizeof fs / sizeof fs[0]; ++k)
-            {
+            for (size_t k = 0; k < sizeof fs / sizeof fs[0]; ++k) {
                 const double h = fs[k] * c.tau_min;
                 if (h > c.t_end)
                     continue;
@@ -345,14 +327,12 @@ int main(int argc, char **argv)
             }
         }
         /* the inertia-free model with dopri5 */
-        for (int e = 1; e <= 10; ++e)
-        {
+        for (int e = 1; e <= 10; ++e) {
             const double tol = pow(10.0, -e);
             if (quick && e % 2 == 0)
                 continue;
             o = run(&c, ipe_step_dopri5, IPE_MODEL_INERTIA_FREE, tol, 0.0, c.t_end, 1);
-            o = run(&c, ipe_step_dopri5, IPE_MODEL_INERTIA_FREE, tol, 0.0, c.t_end,
-                    repeats(o.cpu));
+            o = run(&c, ipe_step_dopri5, IPE_MODEL_INERTIA_FREE, tol, 0.0, c.t_end, repeats(o.cpu));
             row(fp, &c, &ref.s, "dopri5", IPE_MODEL_INERTIA_FREE, tol, 0.0, &o);
         }
         fclose(fp);
@@ -360,8 +340,7 @@ int main(int argc, char **argv)
         /* stability limits */
         lim_rk4 = stability_limit(&c, ipe_step_rk4, 20.0);
         lim_dp5 = stability_limit(&c, ipe_step_dopri5, 20.0);
-        fprintf(stab, "%s,rk4,%.4e,%.4e,%.4f,fixed steps\n", c.name, c.tau_min, c.tau_max,
-                lim_rk4);
+        fprintf(stab, "%s,rk4,%.4e,%.4e,%.4f,fixed steps\n", c.name, c.tau_min, c.tau_max, lim_rk4);
         fprintf(stab, "%s,dopri5,%.4e,%.4e,%.4f,fixed steps (no error control)\n", c.name,
                 c.tau_min, c.tau_max, lim_dp5);
         {
@@ -370,12 +349,13 @@ int main(int argc, char **argv)
             const double lim = stability_limit(&c, ipe_step_etd2, 1e7);
             fprintf(stab, "%s,etd2,%.4e,%.4e,%.4g,%s %.3g s\n", c.name, c.tau_min, c.tau_max, lim,
                     lim >= 1e7 ? "no limit found up to 1e7 tau_min: h ="
-                               : "bounded solution up to h =", lim * c.tau_min);
-            fprintf(stderr, "bench: %s etd2 stable up to %.4g tau_min (h = %.3g s)\n", c.name,
-                    lim, lim * c.tau_min);
+                               : "bounded solution up to h =",
+                    lim * c.tau_min);
+            fprintf(stderr, "bench: %s etd2 stable up to %.4g tau_min (h = %.3g s)\n", c.name, lim,
+                    lim * c.tau_min);
         }
-        fprintf(stderr, "bench: %s stable limits rk4 %.3f, dopri5 %.3f tau_min\n", c.name,
-                lim_rk4, lim_dp5);
+        fprintf(stderr, "bench: %s stable limits rk4 %.3f, dopri5 %.3f tau_min\n", c.name, lim_rk4,
+                lim_dp5);
 
         /* throughput of the default integrator (etd2, coupled, default tolerances) */
         {
@@ -391,16 +371,15 @@ int main(int argc, char **argv)
             ro.align_angle = 0.0;
             ro.dth_max = 0.0;
             c0 = cpu_now();
-            do
-            {
+            do {
                 ipe_scene_run(&c.sc, &c.b, &ctl, &c.s0, &ro, &res, NULL, 0);
                 steps += res.cnt.steps;
                 rhs += res.cnt.rhs;
                 ++reps;
             } while (cpu_now() - c0 < 1.0);
             cpu = cpu_now() - c0;
-            fprintf(thr, "%s,scene driver etd2 default tol,%ld,%ld,%.4f,%.4e,%.4e\n", c.name,
-                    steps, rhs, cpu, steps / cpu, rhs / cpu);
+            fprintf(thr, "%s,scene driver etd2 default tol,%ld,%ld,%.4f,%.4e,%.4e\n", c.name, steps,
+                    rhs, cpu, steps / cpu, rhs / cpu);
         }
         {
             /* the bare step: ipe_step_apply of etd2 at h = 1e-4 s, frozen fluid */
@@ -412,12 +391,10 @@ int main(int argc, char **argv)
             long n = 0;
             ipe_scene_sample(&c.sc, s.x, 0.0, &f);
             c0 = cpu_now();
-            do
-            {
-                for (int k = 0; k < 10000; ++k)
-                {
-                    ipe_step_apply(ipe_step_etd2, &c.b, IPE_MODEL_COUPLED, &f, 1e-4, &s, &s1,
-                                   &err, &cnt);
+            do {
+                for (int k = 0; k < 10000; ++k) {
+                    ipe_step_apply(ipe_step_etd2, &c.b, IPE_MODEL_COUPLED, &f, 1e-4, &s, &s1, &err,
+                                   &cnt);
                     s = s1;
                 }
                 n += 10000;

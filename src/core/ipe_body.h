@@ -20,8 +20,7 @@ extern "C" {
 #endif
 
 /* How the inclusion's density is given (MODEL §2). */
-typedef enum
-{
+typedef enum {
     IPE_INCLUSION_NONE = 0,          /* homogeneous particle */
     IPE_INCLUSION_DENSITY_RATIO = 1, /* rho_s = rho_ratio rho_e (paper Sec. 3-4.2) */
     IPE_INCLUSION_MASS_RATIO = 2,    /* dm_s = mass_ratio m_e, rho_e given (Sec. 4.3) */
@@ -30,8 +29,7 @@ typedef enum
 } ipe_inclusion;
 
 /* User parameters of one particle type. Give exactly one of d_eq and a3 (the other 0). */
-typedef struct
-{
+typedef struct {
     double lambda;           /* aspect ratio a1/a3 [-], >= 1 */
     double d_eq;             /* volume-equivalent diameter 2 (a1 a2 a3)^(1/3) [m] */
     double a3;               /* short semi-axis [m] */
@@ -46,32 +44,31 @@ typedef struct
 
 /* Everything derived from ipe_params; filled by ipe_body_init, read-only afterwards.
  * Resistances are stored per unit viscosity so that one body serves any fluid. */
-typedef struct
-{
-    ipe_params p;       /* the parameters it was built from */
-    double lambda;      /* aspect ratio [-] */
-    double a[3];        /* semi-axes a1, a2, a3 [m] */
-    double d_eq;        /* volume-equivalent diameter [m] */
-    double V;           /* volume [m^3] */
-    double rho_e;       /* matrix density [kg m^-3] */
-    double rho_s;       /* inclusion density [kg m^-3] (= rho_e when homogeneous) */
-    double r_s;         /* inclusion radius [m] (0 when homogeneous) */
-    double m_e;         /* matrix mass rho_e V [kg] */
-    double dm_s;        /* excess mass of the inclusion (rho_s - rho_e) 4/3 pi r_s^3 [kg] */
-    double m;           /* total mass [kg] */
-    double rho_p;       /* mean density m / V [kg m^-3] */
-    double rC_b[3];     /* barycentre offset C - G, body frame [m] (Eq. 18) */
-    double JG_b[9];     /* inertia tensor about G, body frame [kg m^2] (Eq. 19-25) */
-    double JC_b[9];     /* inertia tensor about C, body frame [kg m^2] (Steiner, Eq. 20) */
-    double K[3];        /* translational resistance K11, K22, K33 [-] */
-    double Dt_b[3];     /* translational drag per unit viscosity: pi a3 K_i [m] */
-    double cr_b[3];     /* rotational resistance per unit viscosity [m^3] (ipe_resistance.h) */
-    double cs_b;        /* strain coupling per unit viscosity [m^3] */
-    double M_b[36];     /* 6x6 mass matrix at G in body axes (Eq. 29-31), SPD */
-    double Md_b[36];    /* the decoupled model's block-diagonal mass matrix diag(m I, J_G) */
-    ipe_modes modes;    /* relaxation modes of M_b^-1 diag(Dt_b, cr_b) (ipe_modes.h) */
-    ipe_modes modes_d;  /* the same for Md_b (decoupled model) */
-    int protrudes;      /* 1 if the inclusion sphere pokes out of the surface */
+typedef struct {
+    ipe_params p;      /* the parameters it was built from */
+    double lambda;     /* aspect ratio [-] */
+    double a[3];       /* semi-axes a1, a2, a3 [m] */
+    double d_eq;       /* volume-equivalent diameter [m] */
+    double V;          /* volume [m^3] */
+    double rho_e;      /* matrix density [kg m^-3] */
+    double rho_s;      /* inclusion density [kg m^-3] (= rho_e when homogeneous) */
+    double r_s;        /* inclusion radius [m] (0 when homogeneous) */
+    double m_e;        /* matrix mass rho_e V [kg] */
+    double dm_s;       /* excess mass of the inclusion (rho_s - rho_e) 4/3 pi r_s^3 [kg] */
+    double m;          /* total mass [kg] */
+    double rho_p;      /* mean density m / V [kg m^-3] */
+    double rC_b[3];    /* barycentre offset C - G, body frame [m] (Eq. 18) */
+    double JG_b[9];    /* inertia tensor about G, body frame [kg m^2] (Eq. 19-25) */
+    double JC_b[9];    /* inertia tensor about C, body frame [kg m^2] (Steiner, Eq. 20) */
+    double K[3];       /* translational resistance K11, K22, K33 [-] */
+    double Dt_b[3];    /* translational drag per unit viscosity: pi a3 K_i [m] */
+    double cr_b[3];    /* rotational resistance per unit viscosity [m^3] (ipe_resistance.h) */
+    double cs_b;       /* strain coupling per unit viscosity [m^3] */
+    double M_b[36];    /* 6x6 mass matrix at G in body axes (Eq. 29-31), SPD */
+    double Md_b[36];   /* the decoupled model's block-diagonal mass matrix diag(m I, J_G) */
+    ipe_modes modes;   /* relaxation modes of M_b^-1 diag(Dt_b, cr_b) (ipe_modes.h) */
+    ipe_modes modes_d; /* the same for Md_b (decoupled model) */
+    int protrudes;     /* 1 if the inclusion sphere pokes out of the surface */
 } ipe_body;
 
 /* Validates p and fills b. Returns IPE_SUCCESS, IPE_WPROTRUDES (b is valid; the inclusion
@@ -88,8 +85,7 @@ int ipe_body_init(ipe_body *b, const ipe_params *p, char *msg, size_t msglen);
  * unit normal n pointing from the particle to the wall is touched when the distance from
  * G to the wall is <= h(n) (interception). If contact is not NULL it receives the
  * touching surface point in the lab frame, relative to G [m]. */
-double ipe_body_support(const ipe_body *b, const double q[4], const double n[3],
-                        double contact[3]);
+double ipe_body_support(const ipe_body *b, const double q[4], const double n[3], double contact[3]);
 
 #ifdef __cplusplus
 }

@@ -25,8 +25,7 @@
 extern "C" {
 #endif
 
-typedef enum
-{
+typedef enum {
     IPE_MODEL_COUPLED = 0,
     IPE_MODEL_BARYCENTRE = 1,
     IPE_MODEL_DECOUPLED = 2,
@@ -59,8 +58,7 @@ const double *ipe_dynamics_mass_matrix_b(const ipe_body *b, ipe_model model);
 
 /* Kinetic energy 1/2 m v_C^2 + 1/2 w.J_C w [J] and angular momentum about C, lab
  * [kg m^2 s^-1] (either output may be NULL): conserved by a torque-free top. */
-void ipe_dynamics_invariants(const ipe_body *b, const ipe_state *s, double *energy,
-                             double L_C[3]);
+void ipe_dynamics_invariants(const ipe_body *b, const ipe_state *s, double *energy, double L_C[3]);
 
 #ifdef __cplusplus
 }

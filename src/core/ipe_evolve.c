@@ -26,8 +26,7 @@ void ipe_control_default(ipe_control *c, const ipe_body *b)
 
 static const ipe_step_type *method(const ipe_control *c)
 {
-    if (c->step)
-    {
+    if (c->step) {
         return c->step;
     }
     return c->model == IPE_MODEL_INERTIA_FREE ? ipe_step_dopri5 : ipe_step_etd2;
@@ -36,55 +35,34 @@ static const ipe_step_type *method(const ipe_control *c)
 int ipe_control_check(const ipe_control *c, char *msg, size_t msglen)
 {
     const char *bad = NULL;
-    if ((unsigned)c->model >= IPE_N_MODELS)
-    {
+    if ((unsigned)c->model >= IPE_N_MODELS) {
         bad = "model";
-    }
-    else if (!(c->rtol >= 0.0) || !isfinite(c->rtol))
-    {
+    } else if (!(c->rtol >= 0.0) || !isfinite(c->rtol)) {
         bad = "rtol";
-    }
-    else if (!(c->atol_x >= 0.0) || !isfinite(c->atol_x))
-    {
+    } else if (!(c->atol_x >= 0.0) || !isfinite(c->atol_x)) {
         bad = "atol_x";
-    }
-    else if (!(c->atol_th >= 0.0) || !isfinite(c->atol_th))
-    {
+    } else if (!(c->atol_th >= 0.0) || !isfinite(c->atol_th)) {
         bad = "atol_th";
-    }
-    else if (c->rtol == 0.0 && (c->atol_x == 0.0 || c->atol_th == 0.0))
-    {
+    } else if (c->rtol == 0.0 && (c->atol_x == 0.0 || c->atol_th == 0.0)) {
         bad = "rtol"; /* a zero scale would make every step fail */
-    }
-    else if (!(c->h_fixed >= 0.0) || !isfinite(c->h_fixed))
-    {
+    } else if (!(c->h_fixed >= 0.0) || !isfinite(c->h_fixed)) {
         bad = "h_fixed";
-    }
-    else if (!(c->h_max >= 0.0) || !isfinite(c->h_max))
-    {
+    } else if (!(c->h_max >= 0.0) || !isfinite(c->h_max)) {
         bad = "h_max";
-    }
-    else if (!(c->h_min > 0.0) || !isfinite(c->h_min))
-    {
+    } else if (!(c->h_min > 0.0) || !isfinite(c->h_min)) {
         bad = "h_min";
-    }
-    else if (c->max_steps < 0)
-    {
+    } else if (c->max_steps < 0) {
         bad = "max_steps";
     }
-    if (bad)
-    {
-        if (msg && msglen)
-        {
+    if (bad) {
+        if (msg && msglen) {
             snprintf(msg, msglen, "control: invalid value of '%s'", bad);
         }
         return IPE_EINVAL;
     }
     const ipe_step_type *t = method(c);
-    if (c->model == IPE_MODEL_INERTIA_FREE && !t->inertia_free)
-    {
-        if (msg && msglen)
-        {
+    if (c->model == IPE_MODEL_INERTIA_FREE && !t->inertia_free) {
+        if (msg && msglen) {
             snprintf(msg, msglen, "integrator '%s' cannot integrate the %s model", t->name,
                      ipe_model_name(c->model));
         }
@@ -99,14 +77,13 @@ static double norm3(const double a[3])
 }
 
 /* The scaled error of ipe_evolve.h: <= 1 accepts. */
-static double error_norm(const ipe_control *c, const ipe_body *b, const ipe_fluid *f,
-                         double h, const ipe_state *s0, const ipe_state *s1, const ipe_error *e)
+static double error_norm(const ipe_control *c, const ipe_body *b, const ipe_fluid *f, double h,
+                         const ipe_state *s0, const ipe_state *s1, const ipe_error *e)
 {
     const ipe_modes *md = c->model == IPE_MODEL_DECOUPLED ? &b->modes_d : &b->modes;
     const double tau = f->mu > 0.0 ? 1.0 / (f->mu * md->lam[0]) : h;
     double dx[3];
-    for (int i = 0; i < 3; ++i)
-    {
+    for (int i = 0; i < 3; ++i) {
         dx[i] = s1->x[i] - s0->x[i];
     }
     /* Rotation angle of the step: q1 (x) q0*, angle 2 atan2(|vec|, |scalar|). */
@@ -122,78 +99,64 @@ static double error_norm(const ipe_control *c, const ipe_body *b, const ipe_flui
 int ipe_evolve_step(const ipe_control *c, const ipe_body *b, const ipe_fluid *f, double h_left,
                     double *h, double *h_taken, ipe_state *s, ipe_counters *cnt)
 {
-    if (!(h_left > 0.0) || !isfinite(h_left))
-    {
+    if (!(h_left > 0.0) || !isfinite(h_left)) {
         return IPE_EINVAL;
     }
     const ipe_step_type *t = method(c);
     double trial = (h && *h > 0.0) ? *h : h_left;
-    if (c->h_fixed > 0.0)
-    {
+    if (c->h_fixed > 0.0) {
         trial = c->h_fixed;
     }
-    if (c->h_max > 0.0 && trial > c->h_max)
-    {
+    if (c->h_max > 0.0 && trial > c->h_max) {
         trial = c->h_max;
     }
     const double wanted = trial; /* the step the controller asked for */
     const int clipped = trial > h_left;
-    if (clipped)
-    {
+    if (clipped) {
         trial = h_left;
     }
     int rejected = 0;
     const int adaptive = t->err_order > 0 && c->h_fixed <= 0.0;
     ipe_state s1;
     ipe_error e;
-    for (;;)
-    {
+    for (;;) {
         const int status = ipe_step_apply(t, b, c->model, f, trial, s, &s1, &e, cnt);
-        if (!adaptive)
-        {
-            if (status < 0)
-            {
+        if (!adaptive) {
+            if (status < 0) {
                 return status;
             }
             break;
         }
         /* An explicit method past its stability limit can overflow: treat as a rejection. */
         const double err = status < 0 ? INFINITY : error_norm(c, b, f, trial, s, &s1, &e);
-        if (status < 0 && status != IPE_ENONFINITE)
-        {
+        if (status < 0 && status != IPE_ENONFINITE) {
             return status;
         }
         const double expo = -1.0 / (t->err_order + 1);
-        if (err <= 1.0)
-        {
+        if (err <= 1.0) {
             double fac = err > 0.0 ? 0.9 * pow(err, expo) : 5.0;
             fac = fac > 5.0 ? 5.0 : fac;
             double next = trial * fac;
-            if (clipped && !rejected && next < wanted)
-            {
+            if (clipped && !rejected && next < wanted) {
                 next = wanted; /* a step cut to the interval's end says nothing of h */
             }
-            if (h)
-            {
+            if (h) {
                 *h = next;
             }
             break;
         }
-        if (cnt)
-        {
+        if (cnt) {
             ++cnt->rejects;
         }
         rejected = 1;
         double fac = isfinite(err) ? 0.9 * pow(err, expo) : 0.2;
         fac = fac < 0.2 ? 0.2 : fac;
         trial *= fac;
-        if (trial < c->h_min)
-        {
+        if (trial < c->h_min) {
             return IPE_ESTEP;
         }
     }
-    if (cnt)
-    {
+    if (cnt) {
         ++cnt->steps;
     }
     *h_taken = trial;
@@ -204,8 +167,7 @@ int ipe_evolve_step(const ipe_control *c, const ipe_body *b, const ipe_fluid *f,
 int ipe_evolve_apply(const ipe_control *c, const ipe_body *b, const ipe_fluid *f, double dt,
                      double *h, ipe_state *s, ipe_counters *cnt)
 {
-    if (!(dt > 0.0) || !isfinite(dt))
-    {
+    if (!(dt > 0.0) || !isfinite(dt)) {
         return IPE_EINVAL;
     }
     double h_local = h ? *h : 0.0;
@@ -213,24 +175,20 @@ int ipe_evolve_apply(const ipe_control *c, const ipe_body *b, const ipe_fluid *f
     double t = 0.0;
     long n = 0;
     /* Rounding: an interval left over below 1e-12 dt counts as done. */
-    while (dt - t > 1e-12 * dt)
-    {
-        if (c->max_steps > 0 && n >= c->max_steps)
-        {
+    while (dt - t > 1e-12 * dt) {
+        if (c->max_steps > 0 && n >= c->max_steps) {
             return IPE_EMAXSTEPS; /* *s untouched */
         }
         double taken;
         const int status = ipe_evolve_step(c, b, f, dt - t, &h_local, &taken, &work, cnt);
-        if (status < 0)
-        {
+        if (status < 0) {
             return status; /* *s untouched */
         }
         t += taken;
         ++n;
     }
     *s = work;
-    if (h)
-    {
+    if (h) {
         *h = h_local;
     }
     return IPE_SUCCESS;

@@ -4,8 +4,8 @@
  * step, or one cell crossing).
  *
  * Error control: a step of size h is accepted when
- *   max( |e_x| + tau |e_v| ) / (atol_x + rtol |dx|), (|e_th| + tau |e_w|) / (atol_th + rtol |dth|) ) <= 1,
- * where dx and dth are the step's displacement and rotation and tau is the slowest response
+ *   max( |e_x| + tau |e_v| ) / (atol_x + rtol |dx|), (|e_th| + tau |e_w|) / (atol_th + rtol |dth|)
+ * ) <= 1, where dx and dth are the step's displacement and rotation and tau is the slowest response
  * time (or h in vacuum): a velocity error e_v moves the particle by about tau e_v before drag
  * erases it, so positions and orientations - what deposition depends on - are what the
  * tolerance bounds. The next step is h (0.9 / err)^(1/(p+1)) limited to [h/5, 5 h], p the
@@ -20,8 +20,7 @@
 extern "C" {
 #endif
 
-typedef struct
-{
+typedef struct {
     const ipe_step_type *step; /* method (NULL = ipe_step_etd2, or dopri5 for inertia-free) */
     ipe_model model;           /* formulation */
     double rtol;               /* relative tolerance on displacement and rotation [-] */

@@ -17,8 +17,7 @@
 extern "C" {
 #endif
 
-typedef struct
-{
+typedef struct {
     double x0[3]; /* sampling point [m] */
     double u[3];  /* fluid velocity at x0 [m s^-1] */
     double L[9];  /* velocity gradient L_ij = du_i/dx_j at x0, row-major [s^-1] */

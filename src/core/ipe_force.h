@@ -18,8 +18,7 @@ extern "C" {
 #endif
 
 /* All loads on the particle, lab frame. */
-typedef struct
-{
+typedef struct {
     double drag[3];     /* F_d = pi mu a3 K (u(x_G) - v_G) [N] (Eq. 34) */
     double gravity[3];  /* m g, acting at C [N] */
     double buoyancy[3]; /* -rho_f V g, acting at G [N] */
@@ -29,8 +28,8 @@ typedef struct
 
 /* Loads on body b in state s in fluid f. R is R(s->q), passed in so that callers that
  * already have it do not recompute it. */
-void ipe_force_loads(const ipe_body *b, const ipe_fluid *f, const ipe_state *s,
-                     const double R[9], ipe_loads *out);
+void ipe_force_loads(const ipe_body *b, const ipe_fluid *f, const ipe_state *s, const double R[9],
+                     ipe_loads *out);
 
 /* Fluid spin and strain in body axes (MODEL §4): Omega_b (Omega'1 = w'32, Omega'2 = w'13,
  * Omega'3 = w'21) and d_b = R d R^T, from L and R. */

@@ -13,57 +13,44 @@
 int ipe_modes_init(ipe_modes *md, const double M[36], const double D[6])
 {
     double L[36], C[36], w[6], Q[36];
-    for (int i = 0; i < 6; ++i)
-    {
-        if (!(D[i] > 0.0) || !isfinite(D[i]))
-        {
+    for (int i = 0; i < 6; ++i) {
+        if (!(D[i] > 0.0) || !isfinite(D[i])) {
             return IPE_EINVAL;
         }
     }
-    if (ipe_chol(6, M, L) != 0)
-    {
+    if (ipe_chol(6, M, L) != 0) {
         return IPE_EINVAL;
     }
     /* C = L^-1 D L^-T: column j of L^-T is the solution of L^T y = e_j; build X = L^-1
      * (lower triangular) by forward substitution, then C_ij = sum_k X_ik D_k X_jk. */
     double X[36];
     memset(X, 0, sizeof X);
-    for (int j = 0; j < 6; ++j)
-    {
-        for (int i = j; i < 6; ++i)
-        {
+    for (int j = 0; j < 6; ++j) {
+        for (int i = j; i < 6; ++i) {
             double s = i == j ? 1.0 : 0.0;
-            for (int k = j; k < i; ++k)
-            {
+            for (int k = j; k < i; ++k) {
                 s -= L[i * 6 + k] * X[k * 6 + j];
             }
             X[i * 6 + j] = s / L[i * 6 + i];
         }
     }
-    for (int i = 0; i < 6; ++i)
-    {
-        for (int j = 0; j < 6; ++j)
-        {
+    for (int i = 0; i < 6; ++i) {
+        for (int j = 0; j < 6; ++j) {
             double s = 0.0;
-            for (int k = 0; k < 6; ++k)
-            {
+            for (int k = 0; k < 6; ++k) {
                 s += X[i * 6 + k] * D[k] * X[j * 6 + k];
             }
             C[i * 6 + j] = s;
         }
     }
-    if (ipe_sym_eig(6, C, w, Q) != 0)
-    {
+    if (ipe_sym_eig(6, C, w, Q) != 0) {
         return IPE_ENOCONV;
     }
     /* Sort ascending (selection sort on 6 entries), permuting Q's columns. */
     int order[6] = {0, 1, 2, 3, 4, 5};
-    for (int i = 0; i < 6; ++i)
-    {
-        for (int j = i + 1; j < 6; ++j)
-        {
-            if (w[order[j]] < w[order[i]])
-            {
+    for (int i = 0; i < 6; ++i) {
+        for (int j = i + 1; j < 6; ++j) {
+            if (w[order[j]] < w[order[i]]) {
                 const int t = order[i];
                 order[i] = order[j];
                 order[j] = t;
@@ -71,29 +58,23 @@ int ipe_modes_init(ipe_modes *md, const double M[36], const double D[6])
         }
     }
     ipe_modes out;
-    for (int c = 0; c < 6; ++c)
-    {
+    for (int c = 0; c < 6; ++c) {
         const int src = order[c];
         out.lam[c] = w[src];
-        if (!(w[src] > 0.0))
-        {
+        if (!(w[src] > 0.0)) {
             return IPE_EINVAL;
         }
         /* S = L^-T Q = X^T Q;  Si = Q^T L^T. */
-        for (int i = 0; i < 6; ++i)
-        {
+        for (int i = 0; i < 6; ++i) {
             double s = 0.0;
-            for (int k = 0; k < 6; ++k)
-            {
+            for (int k = 0; k < 6; ++k) {
                 s += X[k * 6 + i] * Q[k * 6 + src];
             }
             out.S[i * 6 + c] = s;
         }
-        for (int j = 0; j < 6; ++j)
-        {
+        for (int j = 0; j < 6; ++j) {
             double s = 0.0;
-            for (int k = 0; k < 6; ++k)
-            {
+            for (int k = 0; k < 6; ++k) {
                 s += Q[k * 6 + src] * L[j * 6 + k];
             }
             out.Si[c * 6 + j] = s;

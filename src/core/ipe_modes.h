@@ -16,11 +16,10 @@
 extern "C" {
 #endif
 
-typedef struct
-{
-    double lam[6];  /* rates per unit viscosity, ascending */
-    double S[36];   /* modal matrix, columns are modes (row-major) */
-    double Si[36];  /* its inverse */
+typedef struct {
+    double lam[6]; /* rates per unit viscosity, ascending */
+    double S[36];  /* modal matrix, columns are modes (row-major) */
+    double Si[36]; /* its inverse */
 } ipe_modes;
 
 /* Diagonalises M^-1 diag(D). Returns IPE_SUCCESS, or IPE_EINVAL if M is not SPD or a D_i

@@ -22,8 +22,7 @@ uint64_t ipe_random_mix(uint64_t z)
 uint64_t ipe_random_key(uint64_t seed, const double x[3])
 {
     uint64_t k = ipe_random_mix(seed);
-    for (int i = 0; i < 3; ++i)
-    {
+    for (int i = 0; i < 3; ++i) {
         const double xi = x[i] == 0.0 ? 0.0 : x[i]; /* -0 and +0 give the same key */
         uint64_t bits;
         memcpy(&bits, &xi, sizeof bits);

@@ -11,8 +11,7 @@
 
 int ipe_scales_compute(const ipe_body *b, const ipe_fluid *f, ipe_scales *out)
 {
-    if (!(f->mu > 0.0) || !isfinite(f->mu))
-    {
+    if (!(f->mu > 0.0) || !isfinite(f->mu)) {
         return IPE_EINVAL; /* no response time without viscosity */
     }
     const double mu = f->mu;
@@ -21,8 +20,7 @@ int ipe_scales_compute(const ipe_body *b, const ipe_fluid *f, ipe_scales *out)
     /* The slowest and fastest modes of the coupled drag system (ipe_modes.h). */
     s.tau_max = 1.0 / (mu * b->modes.lam[0]);
     s.tau_min = 1.0 / (mu * b->modes.lam[5]);
-    for (int i = 0; i < 3; ++i)
-    {
+    for (int i = 0; i < 3; ++i) {
         s.tau_t[i] = b->m / (mu * b->Dt_b[i]);
         s.tau_r[i] = b->JG_b[4 * i] / (mu * b->cr_b[i]);
     }
@@ -45,31 +43,26 @@ int ipe_scales_select_model(const ipe_body *b, const ipe_fluid *f, double t_scal
                             ipe_model *model, double *err_est)
 {
     ipe_scales s;
-    if (!(t_scale > 0.0) || !(tol > 0.0) || !isfinite(t_scale) || !isfinite(tol))
-    {
+    if (!(t_scale > 0.0) || !(tol > 0.0) || !isfinite(t_scale) || !isfinite(tol)) {
         return IPE_EINVAL;
     }
-    if (!(f->mu > 0.0))
-    {
+    if (!(f->mu > 0.0)) {
         /* Vacuum: nothing relaxes, only the inertial model is meaningful. */
         *model = IPE_MODEL_COUPLED;
-        if (err_est)
-        {
+        if (err_est) {
             *err_est = INFINITY;
         }
         return IPE_SUCCESS;
     }
     const int status = ipe_scales_compute(b, f, &s);
-    if (status != IPE_SUCCESS)
-    {
+    if (status != IPE_SUCCESS) {
         return status;
     }
     /* The inertia-free model's leading error is the lag of the velocity behind its quasi-
      * steady value, tau times the rate of change of that value: relative error tau/t_scale. */
     const double e = s.tau_max / t_scale;
     *model = e <= tol ? IPE_MODEL_INERTIA_FREE : IPE_MODEL_COUPLED;
-    if (err_est)
-    {
+    if (err_est) {
         *err_est = e;
     }
     return IPE_SUCCESS;

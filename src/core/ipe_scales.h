@@ -14,14 +14,13 @@
 extern "C" {
 #endif
 
-typedef struct
-{
-    double tau_p;     /* Stokes time of the volume-equivalent sphere, rho_p d_eq^2/(18 mu) [s] */
-    double tau_max;   /* slowest relaxation time of the coupled drag system [s] */
-    double tau_min;   /* fastest relaxation time [s] (sets the explicit stability limit) */
-    double tau_t[3];  /* translational response times m/(pi mu a3 K_i) along body axes [s] */
-    double tau_r[3];  /* rotational response times J_G,ii/(mu cr_i) [s] */
-    double v_settle;  /* inertia-free settling speed, long axis along g [m s^-1] */
+typedef struct {
+    double tau_p;    /* Stokes time of the volume-equivalent sphere, rho_p d_eq^2/(18 mu) [s] */
+    double tau_max;  /* slowest relaxation time of the coupled drag system [s] */
+    double tau_min;  /* fastest relaxation time [s] (sets the explicit stability limit) */
+    double tau_t[3]; /* translational response times m/(pi mu a3 K_i) along body axes [s] */
+    double tau_r[3]; /* rotational response times J_G,ii/(mu cr_i) [s] */
+    double v_settle; /* inertia-free settling speed, long axis along g [m s^-1] */
 } ipe_scales;
 
 /* Response times of body b in fluid f (mu > 0, IPE_EINVAL otherwise). */

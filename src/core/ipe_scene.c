@@ -22,11 +22,10 @@
 #define M_PI 3.14159265358979323846
 #endif
 
-#define SET_MSG(...)                                                                             \
-    do                                                                                           \
-    {                                                                                            \
-        if (msg && msglen > 0)                                                                   \
-            snprintf(msg, msglen, __VA_ARGS__);                                                  \
+#define SET_MSG(...)                                                                               \
+    do {                                                                                           \
+        if (msg && msglen > 0)                                                                     \
+            snprintf(msg, msglen, __VA_ARGS__);                                                    \
     } while (0)
 
 static const char *const scene_names[IPE_N_SCENES] = {"vacuum", "still", "linear", "poiseuille"};
@@ -41,21 +40,17 @@ const char *ipe_scene_kind_name(ipe_scene_kind kind)
 int ipe_scene_kind_from_name(const char *name, ipe_scene_kind *kind, char *msg, size_t msglen)
 {
     int i;
-    if (!name || !kind)
-    {
+    if (!name || !kind) {
         SET_MSG("scene: NULL argument");
         return IPE_EINVAL;
     }
-    for (i = 0; i < IPE_N_SCENES; ++i)
-    {
-        if (strcmp(name, scene_names[i]) == 0)
-        {
+    for (i = 0; i < IPE_N_SCENES; ++i) {
+        if (strcmp(name, scene_names[i]) == 0) {
             *kind = (ipe_scene_kind)i;
             return IPE_SUCCESS;
         }
     }
-    if (strcmp(name, "shear") == 0)
-    {
+    if (strcmp(name, "shear") == 0) {
         *kind = IPE_SCENE_LINEAR;
         return IPE_SUCCESS;
     }
@@ -63,8 +58,7 @@ int ipe_scene_kind_from_name(const char *name, ipe_scene_kind *kind, char *msg, 
     return IPE_EINVAL;
 }
 
-static void scene_zero(ipe_scene *sc, ipe_scene_kind kind, double rho, double mu,
-                       const double g[3])
+static void scene_zero(ipe_scene *sc, ipe_scene_kind kind, double rho, double mu, const double g[3])
 {
     memset(sc, 0, sizeof *sc);
     sc->kind = kind;
@@ -84,8 +78,8 @@ void ipe_scene_still(ipe_scene *sc, double rho, double mu, const double g[3])
     scene_zero(sc, IPE_SCENE_STILL, rho, mu, g);
 }
 
-void ipe_scene_linear(ipe_scene *sc, double rho, double mu, const double g[3],
-                      const double u0[3], const double L[9])
+void ipe_scene_linear(ipe_scene *sc, double rho, double mu, const double g[3], const double u0[3],
+                      const double L[9])
 {
     scene_zero(sc, IPE_SCENE_LINEAR, rho, mu, g);
     if (u0)
@@ -119,38 +113,31 @@ static int all_finite(const double *a, int n)
 
 int ipe_scene_check(const ipe_scene *sc, char *msg, size_t msglen)
 {
-    if (!sc)
-    {
+    if (!sc) {
         SET_MSG("scene: NULL argument");
         return IPE_EINVAL;
     }
-    if ((int)sc->kind < 0 || (int)sc->kind >= IPE_N_SCENES)
-    {
+    if ((int)sc->kind < 0 || (int)sc->kind >= IPE_N_SCENES) {
         SET_MSG("scene: unknown kind %d", (int)sc->kind);
         return IPE_EINVAL;
     }
     if (!all_finite(sc->g, 3) || !all_finite(sc->u0, 3) || !all_finite(sc->L, 9) ||
-        !isfinite(sc->rho) || !isfinite(sc->mu) || !isfinite(sc->D) || !isfinite(sc->U))
-    {
+        !isfinite(sc->rho) || !isfinite(sc->mu) || !isfinite(sc->D) || !isfinite(sc->U)) {
         SET_MSG("scene: non-finite value in g, u0, L, rho, mu, D or U");
         return IPE_ENONFINITE;
     }
-    if (sc->kind != IPE_SCENE_VACUUM)
-    {
-        if (sc->rho <= 0.0)
-        {
+    if (sc->kind != IPE_SCENE_VACUUM) {
+        if (sc->rho <= 0.0) {
             SET_MSG("scene: fluid density rho = %g must be > 0 (use the vacuum scene for none)",
                     sc->rho);
             return IPE_EINVAL;
         }
-        if (sc->mu <= 0.0)
-        {
+        if (sc->mu <= 0.0) {
             SET_MSG("scene: dynamic viscosity mu = %g must be > 0", sc->mu);
             return IPE_EINVAL;
         }
     }
-    if (sc->kind == IPE_SCENE_POISEUILLE && sc->D <= 0.0)
-    {
+    if (sc->kind == IPE_SCENE_POISEUILLE && sc->D <= 0.0) {
         SET_MSG("scene: pipe diameter D = %g must be > 0", sc->D);
         return IPE_EINVAL;
     }
@@ -166,35 +153,31 @@ int ipe_scene_sample(const ipe_scene *sc, const double x[3], double t, ipe_fluid
     memset(f, 0, sizeof *f);
     memcpy(f->x0, x, sizeof f->x0);
     memcpy(f->g, sc->g, sizeof f->g);
-    if (sc->kind != IPE_SCENE_VACUUM)
-    {
+    if (sc->kind != IPE_SCENE_VACUUM) {
         f->rho = sc->rho;
         f->mu = sc->mu;
     }
-    switch (sc->kind)
-    {
-    case IPE_SCENE_LINEAR:
-        memcpy(f->L, sc->L, sizeof f->L);
-        for (i = 0; i < 3; ++i)
-        {
-            f->u[i] = sc->u0[i];
-            for (j = 0; j < 3; ++j)
-                f->u[i] += sc->L[3 * i + j] * x[j];
+    switch (sc->kind) {
+        case IPE_SCENE_LINEAR:
+            memcpy(f->L, sc->L, sizeof f->L);
+            for (i = 0; i < 3; ++i) {
+                f->u[i] = sc->u0[i];
+                for (j = 0; j < 3; ++j)
+                    f->u[i] += sc->L[3 * i + j] * x[j];
+            }
+            break;
+        case IPE_SCENE_POISEUILLE: {
+            /* u1 = 2U (1 - r^2/R^2): mean velocity U over the cross-section; du1/dx2 =
+             * -4U x2/R^2, du1/dx3 = -4U x3/R^2 (CASES §D). */
+            const double R = 0.5 * sc->D;
+            const double r2 = x[1] * x[1] + x[2] * x[2];
+            f->u[0] = 2.0 * sc->U * (1.0 - r2 / (R * R));
+            f->L[1] = -4.0 * sc->U * x[1] / (R * R);
+            f->L[2] = -4.0 * sc->U * x[2] / (R * R);
+            break;
         }
-        break;
-    case IPE_SCENE_POISEUILLE:
-    {
-        /* u1 = 2U (1 - r^2/R^2): mean velocity U over the cross-section; du1/dx2 =
-         * -4U x2/R^2, du1/dx3 = -4U x3/R^2 (CASES §D). */
-        const double R = 0.5 * sc->D;
-        const double r2 = x[1] * x[1] + x[2] * x[2];
-        f->u[0] = 2.0 * sc->U * (1.0 - r2 / (R * R));
-        f->L[1] = -4.0 * sc->U * x[1] / (R * R);
-        f->L[2] = -4.0 * sc->U * x[2] / (R * R);
-        break;
-    }
-    default:
-        break;
+        default:
+            break;
     }
     return IPE_SUCCESS;
 }
@@ -207,16 +190,12 @@ double ipe_scene_wall_gap(const ipe_scene *sc, const ipe_body *b, ipe_wall_mode 
         return HUGE_VAL;
     r = sqrt(x[1] * x[1] + x[2] * x[2]);
     gap = 0.5 * sc->D - r;
-    if (mode == IPE_WALL_SURFACE)
-    {
+    if (mode == IPE_WALL_SURFACE) {
         n[0] = 0.0;
-        if (r > 0.0)
-        {
+        if (r > 0.0) {
             n[1] = x[1] / r;
             n[2] = x[2] / r;
-        }
-        else
-        {
+        } else {
             n[1] = 1.0;
             n[2] = 0.0;
         }
@@ -240,20 +219,17 @@ int ipe_scene_initial_state(const ipe_scene *sc, const ipe_body *b, const ipe_in
     double vif[3] = {0, 0, 0}, wif[3] = {0, 0, 0};
     int st, need_if;
 
-    if (!sc || !b || !in || !s)
-    {
+    if (!sc || !b || !in || !s) {
         SET_MSG("initial state: NULL argument");
         return IPE_EINVAL;
     }
     if (!all_finite(in->x, 3) || !all_finite(in->euler, 3) || !all_finite(in->v, 3) ||
-        !all_finite(in->w, 3))
-    {
+        !all_finite(in->w, 3)) {
         SET_MSG("initial state: non-finite position, Euler angle or velocity");
         return IPE_ENONFINITE;
     }
     st = ipe_scene_sample(sc, in->x, 0.0, &f);
-    if (st != IPE_SUCCESS)
-    {
+    if (st != IPE_SUCCESS) {
         SET_MSG("initial state: cannot sample the fluid at x");
         return st;
     }
@@ -263,52 +239,47 @@ int ipe_scene_initial_state(const ipe_scene *sc, const ipe_body *b, const ipe_in
 
     need_if = in->v_mode == IPE_INIT_INERTIA_FREE || in->w_mode == IPE_INIT_FLUID ||
               in->w_mode == IPE_INIT_INERTIA_FREE;
-    if (need_if)
-    {
-        if (f.mu <= 0.0)
-        {
+    if (need_if) {
+        if (f.mu <= 0.0) {
             SET_MSG("initial state: the inertia-free (fluid) velocity or angular velocity "
                     "needs a fluid (mu > 0); the scene is a vacuum");
             return IPE_EINVAL;
         }
         st = ipe_dynamics_inertia_free(b, &f, t.x, t.q, vif, wif);
-        if (st != IPE_SUCCESS)
-        {
+        if (st != IPE_SUCCESS) {
             SET_MSG("initial state: inertia-free velocities failed (%s)", ipe_status_name(st));
             return st;
         }
     }
-    switch (in->v_mode)
-    {
-    case IPE_INIT_REST:
-        break;
-    case IPE_INIT_GIVEN:
-        memcpy(t.v, in->v, sizeof t.v);
-        break;
-    case IPE_INIT_FLUID:
-        memcpy(t.v, f.u, sizeof t.v);
-        break;
-    case IPE_INIT_INERTIA_FREE:
-        memcpy(t.v, vif, sizeof t.v);
-        break;
-    default:
-        SET_MSG("initial state: unknown velocity mode %d", (int)in->v_mode);
-        return IPE_EINVAL;
+    switch (in->v_mode) {
+        case IPE_INIT_REST:
+            break;
+        case IPE_INIT_GIVEN:
+            memcpy(t.v, in->v, sizeof t.v);
+            break;
+        case IPE_INIT_FLUID:
+            memcpy(t.v, f.u, sizeof t.v);
+            break;
+        case IPE_INIT_INERTIA_FREE:
+            memcpy(t.v, vif, sizeof t.v);
+            break;
+        default:
+            SET_MSG("initial state: unknown velocity mode %d", (int)in->v_mode);
+            return IPE_EINVAL;
     }
-    switch (in->w_mode)
-    {
-    case IPE_INIT_REST:
-        break;
-    case IPE_INIT_GIVEN:
-        memcpy(t.w, in->w, sizeof t.w);
-        break;
-    case IPE_INIT_FLUID:
-    case IPE_INIT_INERTIA_FREE:
-        memcpy(t.w, wif, sizeof t.w);
-        break;
-    default:
-        SET_MSG("initial state: unknown angular velocity mode %d", (int)in->w_mode);
-        return IPE_EINVAL;
+    switch (in->w_mode) {
+        case IPE_INIT_REST:
+            break;
+        case IPE_INIT_GIVEN:
+            memcpy(t.w, in->w, sizeof t.w);
+            break;
+        case IPE_INIT_FLUID:
+        case IPE_INIT_INERTIA_FREE:
+            memcpy(t.w, wif, sizeof t.w);
+            break;
+        default:
+            SET_MSG("initial state: unknown angular velocity mode %d", (int)in->w_mode);
+            return IPE_EINVAL;
     }
     *s = t;
     return IPE_SUCCESS;
@@ -331,15 +302,12 @@ double ipe_scene_angle_to_gravity(const ipe_body *b, const double q[4], const do
     if (gn == 0.0)
         return 0.5 * M_PI;
     ipe_quat_to_matrix(q, R);
-    if (rc > 0.0)
-    {
+    if (rc > 0.0) {
         /* heavy end: rC = R^T rC_b (lab), normalised */
         for (i = 0; i < 3; ++i)
             d[i] = (R[i] * b->rC_b[0] + R[3 + i] * b->rC_b[1] + R[6 + i] * b->rC_b[2]) / rc;
         c = dot3(d, g) / gn;
-    }
-    else
-    {
+    } else {
         c = fabs(R[0] * g[0] + R[1] * g[1] + R[2] * g[2]) / gn;
     }
     if (c > 1.0)
@@ -374,8 +342,7 @@ void ipe_run_opts_default(ipe_run_opts *o, double t_end)
 /* ------------------------------------------------------------------------------------ */
 /* Driver internals                                                                      */
 
-typedef struct
-{
+typedef struct {
     const ipe_scene *sc;
     const ipe_body *b;
     const ipe_control *c;
@@ -412,8 +379,7 @@ static int advance(const run_ctx *r, double t, double tau, ipe_state *s, int loc
 {
     double done = 0.0, h = tau, h_taken = 0.0;
     long guard = 0;
-    while (done < tau)
-    {
+    while (done < tau) {
         ipe_fluid f;
         ipe_counters d = {0, 0, 0};
         double left = tau - done;
@@ -437,46 +403,36 @@ static int advance(const run_ctx *r, double t, double tau, ipe_state *s, int loc
     return IPE_SUCCESS;
 }
 
-typedef enum
-{
-    EV_FLIP = 0,
-    EV_ALIGN = 1,
-    EV_WALL = 2,
-    EV_N = 3
-} ev_kind;
+typedef enum { EV_FLIP = 0, EV_ALIGN = 1, EV_WALL = 2, EV_N = 3 } ev_kind;
 
 /* Event function values: zero crossings are events. */
 static double ev_value(const run_ctx *r, ev_kind k, const ipe_state *s)
 {
-    switch (k)
-    {
-    case EV_FLIP:
-    {
-        double e1[3];
-        ipe_quat_axis1(s->q, e1);
-        return dot3(e1, r->o->n_flip);
-    }
-    case EV_ALIGN:
-        return ipe_scene_angle_to_gravity(r->b, s->q, r->sc->g) - r->o->align_angle;
-    case EV_WALL:
-        return ipe_scene_wall_gap(r->sc, r->b, r->o->wall, s->x, s->q);
-    default:
-        return 0.0;
+    switch (k) {
+        case EV_FLIP: {
+            double e1[3];
+            ipe_quat_axis1(s->q, e1);
+            return dot3(e1, r->o->n_flip);
+        }
+        case EV_ALIGN:
+            return ipe_scene_angle_to_gravity(r->b, s->q, r->sc->g) - r->o->align_angle;
+        case EV_WALL:
+            return ipe_scene_wall_gap(r->sc, r->b, r->o->wall, s->x, s->q);
+        default:
+            return 0.0;
     }
 }
 
 /* Locates the zero of event k in (0, h] after state s0 at time t0, with g0 = value at 0
  * (non-zero) and g1 = value at h (opposite sign or zero). Returns the time offset and the
  * state there (on the far side of the crossing, within the tolerance). */
-static int locate(const run_ctx *r, ev_kind k, double t0, const ipe_state *s0, double h,
-                  double g0, double g1, const ipe_state *s1, double tol, double *te,
-                  ipe_state *se)
+static int locate(const run_ctx *r, ev_kind k, double t0, const ipe_state *s0, double h, double g0,
+                  double g1, const ipe_state *s1, double tol, double *te, ipe_state *se)
 {
     double a = 0.0, ga = g0, bb = h, gb = g1;
     int side = 0, it, st;
     ipe_state sb = *s1;
-    for (it = 0; it < 100 && bb - a > tol; ++it)
-    {
+    for (it = 0; it < 100 && bb - a > tol; ++it) {
         double m;
         ipe_state sm = *s0;
         double gm;
@@ -493,16 +449,13 @@ static int locate(const run_ctx *r, ev_kind k, double t0, const ipe_state *s0, d
         if (st < 0)
             return st;
         gm = ev_value(r, k, &sm);
-        if ((gm > 0.0) == (g0 > 0.0) && gm != 0.0)
-        {
+        if ((gm > 0.0) == (g0 > 0.0) && gm != 0.0) {
             a = m;
             ga = gm;
             if (side == -1)
                 gb *= 0.5; /* Illinois */
             side = -1;
-        }
-        else
-        {
+        } else {
             bb = m;
             gb = gm;
             sb = sm;
@@ -525,9 +478,8 @@ static int emit(const run_ctx *r, double t, const ipe_state *s, int event)
     return r->o->out(r->o->user, &rec);
 }
 
-int ipe_scene_run(const ipe_scene *sc, const ipe_body *b, const ipe_control *c,
-                  const ipe_state *s0, const ipe_run_opts *o, ipe_run_result *res, char *msg,
-                  size_t msglen)
+int ipe_scene_run(const ipe_scene *sc, const ipe_body *b, const ipe_control *c, const ipe_state *s0,
+                  const ipe_run_opts *o, ipe_run_result *res, char *msg, size_t msglen)
 {
     run_ctx r;
     ipe_state s;
@@ -536,8 +488,7 @@ int ipe_scene_run(const ipe_scene *sc, const ipe_body *b, const ipe_control *c,
     int active[EV_N], st, k, stopped = 0;
     const double flip_n = o ? norm3(o->n_flip) : 0.0;
 
-    if (!sc || !b || !c || !s0 || !o || !res)
-    {
+    if (!sc || !b || !c || !s0 || !o || !res) {
         SET_MSG("scene run: NULL argument");
         return IPE_EINVAL;
     }
@@ -553,18 +504,15 @@ int ipe_scene_run(const ipe_scene *sc, const ipe_body *b, const ipe_control *c,
     st = ipe_state_check(s0, msg, msglen);
     if (st != IPE_SUCCESS)
         return st;
-    if (!(o->t_end > 0.0) || !isfinite(o->t_end))
-    {
+    if (!(o->t_end > 0.0) || !isfinite(o->t_end)) {
         SET_MSG("scene run: end time t_end = %g must be > 0 and finite", o->t_end);
         return IPE_EINVAL;
     }
-    if (!(o->dt_out >= 0.0) || !isfinite(o->dt_out))
-    {
+    if (!(o->dt_out >= 0.0) || !isfinite(o->dt_out)) {
         SET_MSG("scene run: output interval dt_out = %g must be >= 0", o->dt_out);
         return IPE_EINVAL;
     }
-    if (!(o->align_angle >= 0.0) || !(o->t_tol >= 0.0) || !all_finite(o->n_flip, 3))
-    {
+    if (!(o->align_angle >= 0.0) || !(o->t_tol >= 0.0) || !all_finite(o->n_flip, 3)) {
         SET_MSG("scene run: align_angle, t_tol must be >= 0 and n_flip finite");
         return IPE_EINVAL;
     }
@@ -586,22 +534,19 @@ int ipe_scene_run(const ipe_scene *sc, const ipe_body *b, const ipe_control *c,
     for (k = 0; k < EV_N; ++k)
         gprev[k] = active[k] ? ev_value(&r, (ev_kind)k, &s) : 0.0;
     res->angle_g_min = ipe_scene_angle_to_gravity(b, s.q, sc->g);
-    if (active[EV_WALL] && gprev[EV_WALL] <= 0.0)
-    {
+    if (active[EV_WALL] && gprev[EV_WALL] <= 0.0) {
         SET_MSG("scene run: the particle touches the pipe wall at the start (gap %g m)",
                 gprev[EV_WALL]);
         return IPE_EINVAL;
     }
-    if (active[EV_ALIGN] && gprev[EV_ALIGN] <= 0.0)
-    {
+    if (active[EV_ALIGN] && gprev[EV_ALIGN] <= 0.0) {
         /* aligned from the start */
         res->aligned = 1;
         res->t_align = 0.0;
         active[EV_ALIGN] = 0;
     }
 
-    if (emit(&r, 0.0, &s, IPE_EVENT_START))
-    {
+    if (emit(&r, 0.0, &s, IPE_EVENT_START)) {
         res->s = s;
         res->stop = IPE_STOP_CALLBACK;
         return IPE_SUCCESS;
@@ -610,8 +555,7 @@ int ipe_scene_run(const ipe_scene *sc, const ipe_body *b, const ipe_control *c,
     if (t_next_out > o->t_end)
         t_next_out = o->t_end;
 
-    while (!stopped)
-    {
+    while (!stopped) {
         ipe_fluid f;
         ipe_state sstart = s, snew;
         ipe_counters d = {0, 0, 0};
@@ -622,8 +566,7 @@ int ipe_scene_run(const ipe_scene *sc, const ipe_body *b, const ipe_control *c,
 
         h_left = t_next_out - t;
         st = ipe_scene_sample(sc, s.x, t, &f);
-        if (st != IPE_SUCCESS)
-        {
+        if (st != IPE_SUCCESS) {
             SET_MSG("scene run: cannot sample the fluid at t = %g s", t);
             break;
         }
@@ -633,58 +576,46 @@ int ipe_scene_run(const ipe_scene *sc, const ipe_body *b, const ipe_control *c,
         snew = s;
         st = ipe_evolve_step(c, b, &f, h_left, &h, &h_taken, &snew, &d);
         counters_add(&res->cnt, &d);
-        if (st < 0)
-        {
+        if (st < 0) {
             SET_MSG("scene run: step failed at t = %g s: %s", t, ipe_status_message(st));
             break;
         }
-        if (!(h_taken > 0.0))
-        {
+        if (!(h_taken > 0.0)) {
             st = IPE_ESTEP;
             SET_MSG("scene run: zero step at t = %g s", t);
             break;
         }
-        if (t_next_out - (t + h_taken) <= 1e-12 * o->t_end)
-        {
+        if (t_next_out - (t + h_taken) <= 1e-12 * o->t_end) {
             t = t_next_out;
             output_hit = 1;
-        }
-        else
-        {
+        } else {
             t += h_taken;
         }
         h_taken = t - tstart;
 
         /* events inside (tstart, t] */
-        for (k = 0; k < EV_N; ++k)
-        {
+        for (k = 0; k < EV_N; ++k) {
             hit[k] = 0;
             if (!active[k])
                 continue;
             gnew[k] = ev_value(&r, (ev_kind)k, &snew);
-            if (k == EV_FLIP)
-            {
-                if (gprev[k] == 0.0)
-                {
+            if (k == EV_FLIP) {
+                if (gprev[k] == 0.0) {
                     gprev[k] = gnew[k]; /* sign not yet established */
                     continue;
                 }
                 if ((gnew[k] > 0.0) != (gprev[k] > 0.0) || gnew[k] == 0.0)
                     hit[k] = 1;
-            }
-            else if (gnew[k] <= 0.0)
-            {
+            } else if (gnew[k] <= 0.0) {
                 hit[k] = 1;
             }
         }
-        for (k = 0; k < EV_N; ++k)
-        {
+        for (k = 0; k < EV_N; ++k) {
             if (!hit[k])
                 continue;
-            st = locate(&r, (ev_kind)k, tstart, &sstart, h_taken, gprev[k], gnew[k], &snew,
-                        tol, &te[k], &se[k]);
-            if (st < 0)
-            {
+            st = locate(&r, (ev_kind)k, tstart, &sstart, h_taken, gprev[k], gnew[k], &snew, tol,
+                        &te[k], &se[k]);
+            if (st < 0) {
                 SET_MSG("scene run: event location failed at t = %g s: %s", tstart,
                         ipe_status_message(st));
                 break;
@@ -693,8 +624,7 @@ int ipe_scene_run(const ipe_scene *sc, const ipe_body *b, const ipe_control *c,
         if (st < 0)
             break;
         /* process events in time order */
-        for (;;)
-        {
+        for (;;) {
             int first = -1;
             for (k = 0; k < EV_N; ++k)
                 if (hit[k] && (first < 0 || te[k] < te[first]))
@@ -705,8 +635,7 @@ int ipe_scene_run(const ipe_scene *sc, const ipe_body *b, const ipe_control *c,
             {
                 const double tev = tstart + te[first];
                 int ev_flag = 0, stop_now = 0;
-                if (first == EV_FLIP)
-                {
+                if (first == EV_FLIP) {
                     if (res->n_flips < IPE_SCENE_MAX_FLIPS)
                         res->t_flip[res->n_flips] = tev;
                     res->n_flips++;
@@ -716,50 +645,39 @@ int ipe_scene_run(const ipe_scene *sc, const ipe_body *b, const ipe_control *c,
                     if (res->n_flips >= 3)
                         res->t_rot = last3[2] - last3[0];
                     ev_flag = IPE_EVENT_FLIP;
-                    if (o->stop_after_flips > 0 && res->n_flips >= o->stop_after_flips)
-                    {
+                    if (o->stop_after_flips > 0 && res->n_flips >= o->stop_after_flips) {
                         stop_now = 1;
                         res->stop = IPE_STOP_FLIPS;
                     }
-                }
-                else if (first == EV_ALIGN)
-                {
+                } else if (first == EV_ALIGN) {
                     res->aligned = 1;
                     res->t_align = tev;
                     active[EV_ALIGN] = 0;
                     ev_flag = IPE_EVENT_ALIGN;
-                    if (o->stop_at_align)
-                    {
+                    if (o->stop_at_align) {
                         stop_now = 1;
                         res->stop = IPE_STOP_ALIGN;
                     }
-                }
-                else
-                {
+                } else {
                     res->wall = 1;
                     res->t_wall = tev;
                     memcpy(res->x_wall, se[first].x, sizeof res->x_wall);
                     ev_flag = IPE_EVENT_WALL;
-                    if (o->stop_at_wall)
-                    {
+                    if (o->stop_at_wall) {
                         stop_now = 1;
                         res->stop = IPE_STOP_WALL;
-                    }
-                    else
-                    {
+                    } else {
                         active[EV_WALL] = 0;
                     }
                 }
-                if (stop_now)
-                {
+                if (stop_now) {
                     s = se[first];
                     t = tev;
                     stopped = 1;
                     (void)emit(&r, t, &s, ev_flag | IPE_EVENT_END); /* stopping anyway */
                     break;
                 }
-                if (emit(&r, tev, &se[first], ev_flag))
-                {
+                if (emit(&r, tev, &se[first], ev_flag)) {
                     s = se[first];
                     t = tev;
                     stopped = 1;
@@ -779,35 +697,28 @@ int ipe_scene_run(const ipe_scene *sc, const ipe_body *b, const ipe_control *c,
             if (ag < res->angle_g_min)
                 res->angle_g_min = ag;
         }
-        if (t >= o->t_end)
-        {
+        if (t >= o->t_end) {
             res->stop = IPE_STOP_END;
             emit(&r, t, &s, IPE_EVENT_END | (o->dt_out > 0.0 ? IPE_EVENT_OUTPUT : 0));
             break;
         }
-        if (output_hit)
-        {
-            if (o->dt_out > 0.0 && emit(&r, t, &s, IPE_EVENT_OUTPUT))
-            {
+        if (output_hit) {
+            if (o->dt_out > 0.0 && emit(&r, t, &s, IPE_EVENT_OUTPUT)) {
                 res->stop = IPE_STOP_CALLBACK;
                 break;
             }
             /* next output time: k dt_out, computed by multiplication to avoid drift */
-            if (o->dt_out > 0.0)
-            {
+            if (o->dt_out > 0.0) {
                 const double kk = floor(t / o->dt_out + 0.5) + 1.0;
                 t_next_out = kk * o->dt_out;
             }
             if (t_next_out > o->t_end || o->dt_out <= 0.0)
                 t_next_out = o->t_end;
-        }
-        else if (o->out_every_step && emit(&r, t, &s, 0))
-        {
+        } else if (o->out_every_step && emit(&r, t, &s, 0)) {
             res->stop = IPE_STOP_CALLBACK;
             break;
         }
-        if (c->max_steps > 0 && res->cnt.steps > c->max_steps)
-        {
+        if (c->max_steps > 0 && res->cnt.steps > c->max_steps) {
             st = IPE_EMAXSTEPS;
             SET_MSG("scene run: more than %ld sub-steps before t_end", c->max_steps);
             break;
@@ -815,8 +726,7 @@ int ipe_scene_run(const ipe_scene *sc, const ipe_body *b, const ipe_control *c,
     }
     res->t = t;
     res->s = s;
-    if (st < 0)
-    {
+    if (st < 0) {
         res->stop = IPE_STOP_ERROR;
         return st;
     }

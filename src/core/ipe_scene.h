@@ -48,8 +48,7 @@ extern "C" {
 /* ------------------------------------------------------------------------------------ */
 /* Scenes                                                                                */
 
-typedef enum
-{
+typedef enum {
     IPE_SCENE_VACUUM = 0,    /* no fluid: rho = mu = 0 (CASES §A2, paper Sec. 3.1) */
     IPE_SCENE_STILL = 1,     /* fluid at rest (§A4, §B) */
     IPE_SCENE_LINEAR = 2,    /* u(x) = u0 + L x, constant L (§A3, §A5, §C) */
@@ -59,16 +58,15 @@ typedef enum
 
 #define IPE_N_SCENES 4
 
-typedef struct
-{
+typedef struct {
     ipe_scene_kind kind;
-    double rho;     /* fluid density [kg m^-3] (ignored in vacuum) */
-    double mu;      /* dynamic viscosity [Pa s] (ignored in vacuum) */
-    double g[3];    /* gravitational acceleration [m s^-2] */
-    double u0[3];   /* IPE_SCENE_LINEAR: velocity at the origin [m s^-1] */
-    double L[9];    /* IPE_SCENE_LINEAR: gradient L_ij = du_i/dx_j, row-major [s^-1] */
-    double D;       /* IPE_SCENE_POISEUILLE: pipe diameter [m] */
-    double U;       /* IPE_SCENE_POISEUILLE: mean (bulk) velocity [m s^-1] */
+    double rho;   /* fluid density [kg m^-3] (ignored in vacuum) */
+    double mu;    /* dynamic viscosity [Pa s] (ignored in vacuum) */
+    double g[3];  /* gravitational acceleration [m s^-2] */
+    double u0[3]; /* IPE_SCENE_LINEAR: velocity at the origin [m s^-1] */
+    double L[9];  /* IPE_SCENE_LINEAR: gradient L_ij = du_i/dx_j, row-major [s^-1] */
+    double D;     /* IPE_SCENE_POISEUILLE: pipe diameter [m] */
+    double U;     /* IPE_SCENE_POISEUILLE: mean (bulk) velocity [m s^-1] */
 } ipe_scene;
 
 /* "vacuum", "still", "linear", "poiseuille"; NULL for an invalid value. */
@@ -80,8 +78,8 @@ int ipe_scene_kind_from_name(const char *name, ipe_scene_kind *kind, char *msg, 
 /* Constructors: fill *sc completely (everything not named is zero). */
 void ipe_scene_vacuum(ipe_scene *sc, const double g[3]);
 void ipe_scene_still(ipe_scene *sc, double rho, double mu, const double g[3]);
-void ipe_scene_linear(ipe_scene *sc, double rho, double mu, const double g[3],
-                      const double u0[3], const double L[9]);
+void ipe_scene_linear(ipe_scene *sc, double rho, double mu, const double g[3], const double u0[3],
+                      const double L[9]);
 /* Simple shear u = (gd x2, 0, 0), Eq. 48 (a linear scene). gd [s^-1]. */
 void ipe_scene_shear(ipe_scene *sc, double rho, double mu, const double g[3], double gd);
 void ipe_scene_poiseuille(ipe_scene *sc, double rho, double mu, const double g[3], double D,
@@ -98,11 +96,10 @@ int ipe_scene_check(const ipe_scene *sc, char *msg, size_t msglen);
 int ipe_scene_sample(const ipe_scene *sc, const double x[3], double t, ipe_fluid *f);
 
 /* Wall-contact test used by the run driver (Poiseuille scenes). */
-typedef enum
-{
-    IPE_WALL_NONE = 0,    /* no wall detection */
-    IPE_WALL_CENTRE = 1,  /* G reaches the wall */
-    IPE_WALL_SURFACE = 2  /* the ellipsoid surface touches the wall (interception) */
+typedef enum {
+    IPE_WALL_NONE = 0,   /* no wall detection */
+    IPE_WALL_CENTRE = 1, /* G reaches the wall */
+    IPE_WALL_SURFACE = 2 /* the ellipsoid surface touches the wall (interception) */
 } ipe_wall_mode;
 
 /* Signed gap to the pipe wall [m]: R - r (centre) or R - r - h(n) (surface), n the outward
@@ -114,8 +111,7 @@ double ipe_scene_wall_gap(const ipe_scene *sc, const ipe_body *b, ipe_wall_mode 
 /* ------------------------------------------------------------------------------------ */
 /* Initial conditions                                                                    */
 
-typedef enum
-{
+typedef enum {
     IPE_INIT_REST = 0,        /* zero */
     IPE_INIT_GIVEN = 1,       /* the value in ipe_init */
     IPE_INIT_FLUID = 2,       /* v: the local fluid velocity u(x_G);
@@ -125,14 +121,13 @@ typedef enum
                                  inertia-free state (no start-up transient) */
 } ipe_init_mode;
 
-typedef struct
-{
-    double x[3];         /* geometric centre x_G [m] */
-    double euler[3];     /* z-x-z Euler angles phi1, phi2, phi3 [rad] (Eq. 10) */
+typedef struct {
+    double x[3];     /* geometric centre x_G [m] */
+    double euler[3]; /* z-x-z Euler angles phi1, phi2, phi3 [rad] (Eq. 10) */
     ipe_init_mode v_mode;
-    double v[3];         /* v_G for IPE_INIT_GIVEN [m s^-1] */
+    double v[3]; /* v_G for IPE_INIT_GIVEN [m s^-1] */
     ipe_init_mode w_mode;
-    double w[3];         /* omega for IPE_INIT_GIVEN [rad s^-1] */
+    double w[3]; /* omega for IPE_INIT_GIVEN [rad s^-1] */
 } ipe_init;
 
 /* Zero position, Euler angles, velocities; both modes IPE_INIT_REST. */
@@ -151,18 +146,16 @@ int ipe_scene_initial_state(const ipe_scene *sc, const ipe_body *b, const ipe_in
 double ipe_scene_angle_to_gravity(const ipe_body *b, const double q[4], const double g[3]);
 
 /* One output record. */
-typedef struct
-{
-    double t;             /* time [s] */
-    ipe_state s;          /* state at t */
-    double e1[3];         /* long-axis direction, lab (row 0 of R(q)); e1[0] = cos(x1) */
-    double angle_g;       /* ipe_scene_angle_to_gravity [rad] */
-    double wall_gap;      /* ipe_scene_wall_gap with the run's wall mode [m] */
-    int event;            /* IPE_EVENT_* bit set for event records, 0 for a regular one */
+typedef struct {
+    double t;        /* time [s] */
+    ipe_state s;     /* state at t */
+    double e1[3];    /* long-axis direction, lab (row 0 of R(q)); e1[0] = cos(x1) */
+    double angle_g;  /* ipe_scene_angle_to_gravity [rad] */
+    double wall_gap; /* ipe_scene_wall_gap with the run's wall mode [m] */
+    int event;       /* IPE_EVENT_* bit set for event records, 0 for a regular one */
 } ipe_record;
 
-enum
-{
+enum {
     IPE_EVENT_START = 1,
     IPE_EVENT_OUTPUT = 2,
     IPE_EVENT_FLIP = 4,
@@ -184,21 +177,20 @@ typedef int (*ipe_scene_output_fn)(void *user, const ipe_record *r);
 
 #define IPE_SCENE_MAX_FLIPS 64
 
-typedef struct
-{
-    double t_end;          /* end time [s] (> 0) */
-    double dt_out;         /* output interval [s]: records at k dt_out exactly (0 = none) */
-    int out_every_step;    /* 1: also a record after every accepted sub-step */
-    ipe_wall_mode wall;    /* wall detection (Poiseuille only) */
-    int stop_at_wall;      /* 1 (default): the run ends at the first contact */
-    int stop_at_align;     /* 1: the run ends at the alignment event (default 0) */
-    int stop_after_flips;  /* > 0: the run ends at that many flips (default 0) */
-    double align_angle;    /* alignment threshold [rad] (default 1 deg) */
-    double n_flip[3];      /* flip normal (default (0, 1, 0)); zero vector: no flips */
-    double t_tol;          /* event time tolerance [s] (0: 1e-9 t_end) */
-    double dth_max;        /* > 0 and flips detected: caps each sub-step at
-                              dth_max / (|omega| + |L|_F) so that no half-turn is skipped
-                              between two sign tests [rad] (default 0.5; 0 = no cap) */
+typedef struct {
+    double t_end;            /* end time [s] (> 0) */
+    double dt_out;           /* output interval [s]: records at k dt_out exactly (0 = none) */
+    int out_every_step;      /* 1: also a record after every accepted sub-step */
+    ipe_wall_mode wall;      /* wall detection (Poiseuille only) */
+    int stop_at_wall;        /* 1 (default): the run ends at the first contact */
+    int stop_at_align;       /* 1: the run ends at the alignment event (default 0) */
+    int stop_after_flips;    /* > 0: the run ends at that many flips (default 0) */
+    double align_angle;      /* alignment threshold [rad] (default 1 deg) */
+    double n_flip[3];        /* flip normal (default (0, 1, 0)); zero vector: no flips */
+    double t_tol;            /* event time tolerance [s] (0: 1e-9 t_end) */
+    double dth_max;          /* > 0 and flips detected: caps each sub-step at
+                                dth_max / (|omega| + |L|_F) so that no half-turn is skipped
+                                between two sign tests [rad] (default 0.5; 0 = no cap) */
     ipe_scene_output_fn out; /* may be NULL */
     void *user;
 } ipe_run_opts;
@@ -206,8 +198,7 @@ typedef struct
 /* t_end as given, every other field at its default. */
 void ipe_run_opts_default(ipe_run_opts *o, double t_end);
 
-typedef enum
-{
+typedef enum {
     IPE_STOP_END = 0,      /* t_end reached */
     IPE_STOP_WALL = 1,     /* wall contact */
     IPE_STOP_ALIGN = 2,    /* alignment (stop_at_align) */
@@ -216,34 +207,32 @@ typedef enum
     IPE_STOP_ERROR = 5     /* a step failed: see the status returned */
 } ipe_stop;
 
-typedef struct
-{
-    double t;                          /* final time [s] */
-    ipe_state s;                       /* final state */
-    ipe_stop stop;                     /* why the run ended */
-    int n_flips;                       /* flips seen (may exceed IPE_SCENE_MAX_FLIPS) */
-    double t_flip[IPE_SCENE_MAX_FLIPS];/* times of the first flips [s] */
-    double t_rot;                      /* full-rotation (flipping) time: mean of
-                                          t_flip[k+2] - t_flip[k] over the last full
-                                          rotation seen [s]; 0 if fewer than 3 flips */
-    int aligned;                       /* 1 if the alignment event occurred */
-    double t_align;                    /* its time [s] */
-    int wall;                          /* 1 if the wall was touched */
-    double t_wall;                     /* contact time [s] */
-    double x_wall[3];                  /* x_G at contact [m] */
-    double angle_g_min;                /* smallest angle to g seen at step ends [rad] */
-    ipe_counters cnt;                  /* sub-steps and RHS evaluations, event location
-                                          included */
-    ipe_counters cnt_locate;           /* of which spent locating events */
+typedef struct {
+    double t;                           /* final time [s] */
+    ipe_state s;                        /* final state */
+    ipe_stop stop;                      /* why the run ended */
+    int n_flips;                        /* flips seen (may exceed IPE_SCENE_MAX_FLIPS) */
+    double t_flip[IPE_SCENE_MAX_FLIPS]; /* times of the first flips [s] */
+    double t_rot;                       /* full-rotation (flipping) time: mean of
+                                           t_flip[k+2] - t_flip[k] over the last full
+                                           rotation seen [s]; 0 if fewer than 3 flips */
+    int aligned;                        /* 1 if the alignment event occurred */
+    double t_align;                     /* its time [s] */
+    int wall;                           /* 1 if the wall was touched */
+    double t_wall;                      /* contact time [s] */
+    double x_wall[3];                   /* x_G at contact [m] */
+    double angle_g_min;                 /* smallest angle to g seen at step ends [rad] */
+    ipe_counters cnt;                   /* sub-steps and RHS evaluations, event location
+                                           included */
+    ipe_counters cnt_locate;            /* of which spent locating events */
 } ipe_run_result;
 
 /* Runs one particle from s0 at t = 0 to o->t_end in scene sc with control c (its model and
  * method). Returns IPE_SUCCESS (also when stopped by an event or the callback), or the
  * failing status of a step (IPE_ESTEP, IPE_ENONFINITE, ...) or IPE_EINVAL for bad options,
  * with a message; res then holds the last good state. */
-int ipe_scene_run(const ipe_scene *sc, const ipe_body *b, const ipe_control *c,
-                  const ipe_state *s0, const ipe_run_opts *o, ipe_run_result *res, char *msg,
-                  size_t msglen);
+int ipe_scene_run(const ipe_scene *sc, const ipe_body *b, const ipe_control *c, const ipe_state *s0,
+                  const ipe_run_opts *o, ipe_run_result *res, char *msg, size_t msglen);
 
 #ifdef __cplusplus
 }

@@ -13,8 +13,7 @@
 extern "C" {
 #endif
 
-typedef struct
-{
+typedef struct {
     double x[3]; /* geometric centre x_G, lab [m] */
     double v[3]; /* velocity of G, v_G, lab [m s^-1] */
     double q[4]; /* orientation, unit quaternion body -> lab, scalar first */

@@ -18,19 +18,18 @@ extern "C" {
 #endif
 
 /* X(name, value, message): the one list of codes. */
-#define IPE_STATUS_LIST(X)                                                                       \
-    X(IPE_SUCCESS, 0, "success")                                                                 \
-    X(IPE_WPROTRUDES, 1, "the inclusion sphere pokes out of the ellipsoid surface")              \
-    X(IPE_EINVAL, -1, "invalid argument")                                                        \
-    X(IPE_EDOMAIN, -2, "argument outside the model's range of validity")                        \
-    X(IPE_ENONFINITE, -3, "non-finite value (NaN or Inf) in the input or the result")            \
-    X(IPE_ESTEP, -4, "step size underflow: the integrator cannot meet the tolerance")            \
-    X(IPE_ENOCONV, -5, "iteration did not converge")                                             \
-    X(IPE_EMODEL, -6, "the integrator cannot integrate this model")                              \
+#define IPE_STATUS_LIST(X)                                                                         \
+    X(IPE_SUCCESS, 0, "success")                                                                   \
+    X(IPE_WPROTRUDES, 1, "the inclusion sphere pokes out of the ellipsoid surface")                \
+    X(IPE_EINVAL, -1, "invalid argument")                                                          \
+    X(IPE_EDOMAIN, -2, "argument outside the model's range of validity")                           \
+    X(IPE_ENONFINITE, -3, "non-finite value (NaN or Inf) in the input or the result")              \
+    X(IPE_ESTEP, -4, "step size underflow: the integrator cannot meet the tolerance")              \
+    X(IPE_ENOCONV, -5, "iteration did not converge")                                               \
+    X(IPE_EMODEL, -6, "the integrator cannot integrate this model")                                \
     X(IPE_EMAXSTEPS, -7, "the sub-step limit was reached before the end of the interval")
 
-enum
-{
+enum {
 #define IPE_STATUS_ENUM(name, value, msg) name = value,
     IPE_STATUS_LIST(IPE_STATUS_ENUM)
 #undef IPE_STATUS_ENUM

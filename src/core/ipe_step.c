@@ -12,35 +12,30 @@
 
 const ipe_step_type *ipe_step_type_at(int i)
 {
-    switch (i)
-    {
-    case 0:
-        return ipe_step_etd2;
-    case 1:
-        return ipe_step_dopri5;
-    case 2:
-        return ipe_step_rk4;
-    default:
-        return NULL;
+    switch (i) {
+        case 0:
+            return ipe_step_etd2;
+        case 1:
+            return ipe_step_dopri5;
+        case 2:
+            return ipe_step_rk4;
+        default:
+            return NULL;
     }
 }
 
 int ipe_step_from_name(const char *name, const ipe_step_type **type, char *msg, size_t msglen)
 {
     const ipe_step_type *t;
-    for (int i = 0; (t = ipe_step_type_at(i)) != NULL; ++i)
-    {
-        if (name && strcmp(name, t->name) == 0)
-        {
+    for (int i = 0; (t = ipe_step_type_at(i)) != NULL; ++i) {
+        if (name && strcmp(name, t->name) == 0) {
             *type = t;
             return IPE_SUCCESS;
         }
     }
-    if (msg && msglen)
-    {
+    if (msg && msglen) {
         int n = snprintf(msg, msglen, "unknown integrator '%s'; valid: ", name ? name : "(null)");
-        for (int i = 0; (t = ipe_step_type_at(i)) != NULL && n >= 0 && (size_t)n < msglen; ++i)
-        {
+        for (int i = 0; (t = ipe_step_type_at(i)) != NULL && n >= 0 && (size_t)n < msglen; ++i) {
             n += snprintf(msg + n, msglen - (size_t)n, "%s%s", i ? ", " : "", t->name);
         }
     }
@@ -50,48 +45,39 @@ int ipe_step_from_name(const char *name, const ipe_step_type **type, char *msg, 
 static int finite_state(const ipe_state *s)
 {
     double sum = 0.0;
-    for (int i = 0; i < 3; ++i)
-    {
+    for (int i = 0; i < 3; ++i) {
         sum += s->x[i] + s->v[i] + s->w[i];
     }
     sum += s->q[0] + s->q[1] + s->q[2] + s->q[3];
     return isfinite(sum); /* one NaN or Inf anywhere makes the sum non-finite */
 }
 
-int ipe_step_apply(const ipe_step_type *t, const ipe_body *b, ipe_model model,
-                   const ipe_fluid *f, double h, const ipe_state *in, ipe_state *out,
-                   ipe_error *err, ipe_counters *cnt)
+int ipe_step_apply(const ipe_step_type *t, const ipe_body *b, ipe_model model, const ipe_fluid *f,
+                   double h, const ipe_state *in, ipe_state *out, ipe_error *err, ipe_counters *cnt)
 {
-    if (!t || !b || !f || !in || !out || !(h > 0.0) || !isfinite(h))
-    {
+    if (!t || !b || !f || !in || !out || !(h > 0.0) || !isfinite(h)) {
         return IPE_EINVAL;
     }
-    if ((unsigned)model >= IPE_N_MODELS)
-    {
+    if ((unsigned)model >= IPE_N_MODELS) {
         return IPE_EINVAL;
     }
-    if (model == IPE_MODEL_INERTIA_FREE && !t->inertia_free)
-    {
+    if (model == IPE_MODEL_INERTIA_FREE && !t->inertia_free) {
         return IPE_EMODEL;
     }
-    if (!finite_state(in))
-    {
+    if (!finite_state(in)) {
         return IPE_ENONFINITE;
     }
     ipe_state s;
     ipe_error e;
     const int status = t->apply(b, model, f, h, in, &s, &e, cnt);
-    if (status < 0)
-    {
+    if (status < 0) {
         return status;
     }
-    if (!finite_state(&s))
-    {
+    if (!finite_state(&s)) {
         return IPE_ENONFINITE; /* e.g. an explicit method past its stability limit */
     }
     *out = s;
-    if (err)
-    {
+    if (err) {
         *err = e;
     }
     return status;

@@ -33,8 +33,7 @@ extern "C" {
 #endif
 
 /* Componentwise error estimate of one step, lab frame. */
-typedef struct
-{
+typedef struct {
     double x[3];  /* position [m] */
     double v[3];  /* velocity [m s^-1] */
     double th[3]; /* orientation, as a rotation vector [rad] */
@@ -42,15 +41,13 @@ typedef struct
 } ipe_error;
 
 /* Work counters, accumulated (never reset by the library). */
-typedef struct
-{
+typedef struct {
     long rhs;     /* right-hand-side evaluations */
     long steps;   /* accepted steps */
     long rejects; /* rejected steps */
 } ipe_counters;
 
-typedef struct
-{
+typedef struct {
     const char *name; /* "rk4", "dopri5", "etd2" */
     int order;        /* order of the propagated solution */
     int err_order;    /* order of the embedded solution (0 = no estimate) */
@@ -74,9 +71,9 @@ int ipe_step_from_name(const char *name, const ipe_step_type **type, char *msg, 
 /* One step of type t; checks arguments (h > 0 and finite, model supported) and that the
  * result is finite. Returns IPE_SUCCESS, IPE_EINVAL, IPE_EMODEL or IPE_ENONFINITE; on
  * failure *out is unwritten. */
-int ipe_step_apply(const ipe_step_type *t, const ipe_body *b, ipe_model model,
-                   const ipe_fluid *f, double h, const ipe_state *in, ipe_state *out,
-                   ipe_error *err, ipe_counters *cnt);
+int ipe_step_apply(const ipe_step_type *t, const ipe_body *b, ipe_model model, const ipe_fluid *f,
+                   double h, const ipe_state *in, ipe_state *out, ipe_error *err,
+                   ipe_counters *cnt);
 
 #ifdef __cplusplus
 }

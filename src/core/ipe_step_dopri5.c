@@ -7,8 +7,9 @@
  */
 #include "ipe_step_impl.h"
 
-static const double dopri5_err[7] = {71.0 / 57600.0,      0.0, -71.0 / 16695.0, 71.0 / 1920.0,
-                                     -17253.0 / 339200.0, 22.0 / 525.0, -1.0 / 40.0};
+static const double dopri5_err[7] = {
+    71.0 / 57600.0,      0.0,          -71.0 / 16695.0, 71.0 / 1920.0,
+    -17253.0 / 339200.0, 22.0 / 525.0, -1.0 / 40.0};
 
 static const ipe_erk_tableau dopri5_tableau = {
     .stages = 7,

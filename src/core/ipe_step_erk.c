@@ -9,8 +9,7 @@
 #include <math.h>
 #include <string.h>
 
-enum
-{
+enum {
     NY = 13 /* x(3) v(3) q(4) w(3) */
 };
 
@@ -38,24 +37,19 @@ static int deriv(const ipe_body *b, ipe_model model, const ipe_fluid *f, const d
     ipe_state s;
     unpack(y, &s);
     int status;
-    if (model == IPE_MODEL_INERTIA_FREE)
-    {
+    if (model == IPE_MODEL_INERTIA_FREE) {
         double qn[4];
         memcpy(qn, s.q, sizeof qn);
-        if (ipe_quat_normalise(qn) != 0)
-        {
+        if (ipe_quat_normalise(qn) != 0) {
             return IPE_ENONFINITE;
         }
         status = ipe_dynamics_inertia_free(b, f, s.x, qn, s.v, s.w);
         memset(dy + 3, 0, 3 * sizeof(double));
         memset(dy + 10, 0, 3 * sizeof(double));
-    }
-    else
-    {
+    } else {
         status = ipe_dynamics_rhs(b, model, f, &s, dy + 3, dy + 10);
     }
-    if (status < 0)
-    {
+    if (status < 0) {
         return status;
     }
     memcpy(dy, s.v, 3 * sizeof(double));
@@ -64,65 +58,51 @@ static int deriv(const ipe_body *b, ipe_model model, const ipe_fluid *f, const d
 }
 
 int ipe_erk_apply(const ipe_erk_tableau *tab, const ipe_body *b, ipe_model model,
-                  const ipe_fluid *f, double h, const ipe_state *in, ipe_state *out,
-                  ipe_error *err, ipe_counters *cnt)
+                  const ipe_fluid *f, double h, const ipe_state *in, ipe_state *out, ipe_error *err,
+                  ipe_counters *cnt)
 {
     double y0[NY], k[7][NY], y[NY];
     pack(in, y0);
-    for (int i = 0; i < tab->stages; ++i)
-    {
-        for (int n = 0; n < NY; ++n)
-        {
+    for (int i = 0; i < tab->stages; ++i) {
+        for (int n = 0; n < NY; ++n) {
             double acc = 0.0;
-            for (int j = 0; j < i; ++j)
-            {
+            for (int j = 0; j < i; ++j) {
                 acc += tab->a[i][j] * k[j][n];
             }
             y[n] = y0[n] + h * acc;
         }
         const int status = deriv(b, model, f, y, k[i]);
-        if (cnt)
-        {
+        if (cnt) {
             ++cnt->rhs;
         }
-        if (status < 0)
-        {
+        if (status < 0) {
             return status;
         }
     }
-    for (int n = 0; n < NY; ++n)
-    {
+    for (int n = 0; n < NY; ++n) {
         double acc = 0.0;
-        for (int i = 0; i < tab->stages; ++i)
-        {
+        for (int i = 0; i < tab->stages; ++i) {
             acc += tab->b[i] * k[i][n];
         }
         y[n] = y0[n] + h * acc;
     }
     ipe_state s;
     unpack(y, &s);
-    if (ipe_quat_normalise(s.q) != 0)
-    {
+    if (ipe_quat_normalise(s.q) != 0) {
         return IPE_ENONFINITE;
     }
-    if (model == IPE_MODEL_INERTIA_FREE)
-    {
+    if (model == IPE_MODEL_INERTIA_FREE) {
         const int status = ipe_dynamics_inertia_free(b, f, s.x, s.q, s.v, s.w);
-        if (status < 0)
-        {
+        if (status < 0) {
             return status;
         }
     }
-    if (err)
-    {
+    if (err) {
         double e[NY];
-        for (int n = 0; n < NY; ++n)
-        {
+        for (int n = 0; n < NY; ++n) {
             double acc = 0.0;
-            if (tab->b_err)
-            {
-                for (int i = 0; i < tab->stages; ++i)
-                {
+            if (tab->b_err) {
+                for (int i = 0; i < tab->stages; ++i) {
                     acc += tab->b_err[i] * k[i][n];
                 }
             }
@@ -135,8 +115,7 @@ int ipe_erk_apply(const ipe_erk_tableau *tab, const ipe_body *b, ipe_model model
         const double qc[4] = {s.q[0], -s.q[1], -s.q[2], -s.q[3]};
         double r[4];
         ipe_quat_mul(e + 6, qc, r);
-        for (int i = 0; i < 3; ++i)
-        {
+        for (int i = 0; i < 3; ++i) {
             err->th[i] = 2.0 * r[i + 1];
         }
     }

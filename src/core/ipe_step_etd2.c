@@ -31,12 +31,10 @@
  * cancel for small |z|: there the Taylor series phi_k = sum_j z^j/(j+k)! is used. */
 static void phi123(double z, double *e, double *p1, double *p2, double *p3)
 {
-    if (fabs(z) < 1.0)
-    {
+    if (fabs(z) < 1.0) {
         /* Horner from the 18th term down: the remainder is below 1/18! ~ 2e-16 relative. */
         double s1 = 0.0, s2 = 0.0, s3 = 0.0;
-        for (int j = 16; j >= 0; --j)
-        {
+        for (int j = 16; j >= 0; --j) {
             s1 = s1 * z / (j + 2) + 1.0; /* 1 + z/2 (1 + z/3 (...)) = phi1 */
             s2 = s2 * z / (j + 3) + 1.0;
             s3 = s3 * z / (j + 4) + 1.0;
@@ -45,9 +43,7 @@ static void phi123(double z, double *e, double *p1, double *p2, double *p3)
         *p2 = s2 / 2.0;
         *p3 = s3 / 6.0;
         *e = 1.0 + z * s1;
-    }
-    else
-    {
+    } else {
         *e = exp(z);
         *p1 = expm1(z) / z;
         *p2 = (*p1 - 1.0) / z;
@@ -57,11 +53,9 @@ static void phi123(double z, double *e, double *p1, double *p2, double *p3)
 
 static void mv6(const double A[36], const double x[6], double y[6])
 {
-    for (int i = 0; i < 6; ++i)
-    {
+    for (int i = 0; i < 6; ++i) {
         double s = 0.0;
-        for (int j = 0; j < 6; ++j)
-        {
+        for (int j = 0; j < 6; ++j) {
             s += A[6 * i + j] * x[j];
         }
         y[i] = s;
@@ -75,15 +69,13 @@ static int forcing(const ipe_body *b, ipe_model model, const ipe_fluid *f, const
 {
     double dv[3], dw[3], acc_b[6];
     const int status = ipe_dynamics_rhs(b, model, f, s, dv, dw);
-    if (status < 0)
-    {
+    if (status < 0) {
         return status;
     }
     ipe_mv3(R0, dv, acc_b);
     ipe_mv3(R0, dw, acc_b + 3);
     mv6(md->Si, acc_b, n);
-    for (int i = 0; i < 6; ++i)
-    {
+    for (int i = 0; i < 6; ++i) {
         n[i] += r[i] * z[i];
     }
     return IPE_SUCCESS;
@@ -98,8 +90,7 @@ static void assemble(const ipe_state *in, const ipe_modes *md, const double R0[9
     mv6(md->S, z, V_b);
     ipe_mtv3(R0, d_b, d);
     ipe_mtv3(R0, d_b + 3, th);
-    for (int i = 0; i < 3; ++i)
-    {
+    for (int i = 0; i < 3; ++i) {
         s->x[i] = in->x[i] + d[i];
     }
     memcpy(s->q, in->q, sizeof s->q);
@@ -118,51 +109,42 @@ static int etd2_apply(const ipe_body *b, ipe_model model, const ipe_fluid *f, do
     ipe_mv3(R0, in->v, V0_b);
     ipe_mv3(R0, in->w, V0_b + 3);
     mv6(md->Si, V0_b, z0);
-    for (int i = 0; i < 6; ++i)
-    {
+    for (int i = 0; i < 6; ++i) {
         r[i] = f->mu * md->lam[i];
         phi123(-r[i] * h, E + i, p1 + i, p2 + i, p3 + i);
     }
 
     double n0[6], na[6], za[6], Pa[6], dn[6], z1[6], P1[6];
     int status = forcing(b, model, f, md, R0, r, in, z0, n0);
-    if (cnt)
-    {
+    if (cnt) {
         ++cnt->rhs;
     }
-    if (status < 0)
-    {
+    if (status < 0) {
         return status;
     }
-    for (int i = 0; i < 6; ++i)
-    {
+    for (int i = 0; i < 6; ++i) {
         za[i] = E[i] * z0[i] + h * p1[i] * n0[i];
         Pa[i] = h * p1[i] * z0[i] + h * h * p2[i] * n0[i];
     }
     ipe_state sa;
     assemble(in, md, R0, Pa, za, &sa);
     status = forcing(b, model, f, md, R0, r, &sa, za, na);
-    if (cnt)
-    {
+    if (cnt) {
         ++cnt->rhs;
     }
-    if (status < 0)
-    {
+    if (status < 0) {
         return status;
     }
-    for (int i = 0; i < 6; ++i)
-    {
+    for (int i = 0; i < 6; ++i) {
         dn[i] = na[i] - n0[i];
         z1[i] = za[i] + h * p2[i] * dn[i];
         P1[i] = Pa[i] + h * h * p3[i] * dn[i];
     }
     ipe_state s1;
     assemble(in, md, R0, P1, z1, &s1);
-    if (err)
-    {
+    if (err) {
         double ez[6], eP[6], e_b[6];
-        for (int i = 0; i < 6; ++i)
-        {
+        for (int i = 0; i < 6; ++i) {
             ez[i] = h * p2[i] * dn[i];
             eP[i] = h * h * p3[i] * dn[i];
         }

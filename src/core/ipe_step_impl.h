@@ -8,8 +8,7 @@
 #include "ipe_step.h"
 
 /* Explicit Runge-Kutta tableau with at most 7 stages. b_err = b - b_hat (NULL: no estimate). */
-typedef struct
-{
+typedef struct {
     int stages;
     double a[7][7];
     double b[7];
@@ -21,7 +20,7 @@ typedef struct
  * model: y = (x, q) advance with the quasi-steady velocities, and v, w of the result are
  * those at the end point. */
 int ipe_erk_apply(const ipe_erk_tableau *tab, const ipe_body *b, ipe_model model,
-                  const ipe_fluid *f, double h, const ipe_state *in, ipe_state *out,
-                  ipe_error *err, ipe_counters *cnt);
+                  const ipe_fluid *f, double h, const ipe_state *in, ipe_state *out, ipe_error *err,
+                  ipe_counters *cnt);
 
 #endif /* IPE_STEP_IMPL_H */

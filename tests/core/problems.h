@@ -19,9 +19,9 @@
 
 /* Air (MODEL §6). */
 #define AIR_RHO 1.208
-#define AIR_NU 1.491e-5
-#define AIR_MU (AIR_RHO * AIR_NU)
-#define G_ACC 9.81
+#define AIR_NU  1.491e-5
+#define AIR_MU  (AIR_RHO * AIR_NU)
+#define G_ACC   9.81
 
 /* Still air, gravity along -x2 (CASES §B, §C). */
 static inline ipe_fluid problem_still_air(void)
@@ -117,8 +117,7 @@ static inline ipe_params problem_pipe_params(double mhat)
     p.inclusion = mhat == 0.0 ? IPE_INCLUSION_NONE : IPE_INCLUSION_FIXED_MASS;
     p.mass_ratio = mhat;
     p.r_s_b[0] = 0.8 * p.lambda * p.a3;
-    if (mhat == 0.0)
-    {
+    if (mhat == 0.0) {
         p.d_s = 0.0;
         p.r_s_b[0] = 0.0;
     }

@@ -24,8 +24,7 @@ static ipe_body make_body(ipe_params p)
     ipe_body b;
     char msg[IPE_MSG_LEN];
     const int status = ipe_body_init(&b, &p, msg, sizeof msg);
-    if (status < 0)
-    {
+    if (status < 0) {
         fail_msg("ipe_body_init: %s", msg);
     }
     return b;
@@ -62,15 +61,14 @@ static void check_vacuum(const ipe_step_type *t, ipe_model model, double rtol, d
     ipe_state_barycentre(&b, &s, xC, vC);
     ipe_dynamics_invariants(&b, &s, &E, L);
     const double scale = norm3(vC0) * T + 0.5 * G_ACC * T * T;
-    for (int i = 0; i < 3; ++i)
-    {
+    for (int i = 0; i < 3; ++i) {
         const double exact = xC0[i] + vC0[i] * T + 0.5 * f.g[i] * T * T;
         assert_true(fabs(xC[i] - exact) < tol_x * scale);
         assert_true(fabs(L[i] - L0[i]) < tol_inv * norm3(L0));
     }
     /* Kinetic energy changes only by the work of gravity on C. */
-    const double work = b.m * ipe_dot3(f.g, (double[3]){xC[0] - xC0[0], xC[1] - xC0[1],
-                                                         xC[2] - xC0[2]});
+    const double work =
+        b.m * ipe_dot3(f.g, (double[3]){xC[0] - xC0[0], xC[1] - xC0[1], xC[2] - xC0[2]});
     assert_true(fabs(E - E0 - work) < tol_inv * E0);
 }
 
@@ -105,8 +103,7 @@ static void test_vacuum_rest_keeps_orientation(void **state)
     ipe_quat_from_euler(-M_PI / 4, 0.0, 0.0, s.q);
     const ipe_state s0 = s;
     assert_int_equal(ipe_evolve_apply(&c, &b, &f, 0.1, NULL, &s, NULL), IPE_SUCCESS);
-    for (int i = 0; i < 4; ++i)
-    {
+    for (int i = 0; i < 4; ++i) {
         assert_true(fabs(s.q[i] - s0.q[i]) < 1e-14);
     }
     assert_true(fabs(s.x[1] - 0.5 * f.g[1] * 0.01) < 1e-12);
@@ -136,17 +133,14 @@ static void test_barycentre_equals_geometric_centre(void **state)
     c.model = IPE_MODEL_BARYCENTRE;
     assert_int_equal(ipe_evolve_apply(&c, &b, &f, T, NULL, &a, NULL), IPE_SUCCESS);
     double d[3];
-    for (int i = 0; i < 3; ++i)
-    {
+    for (int i = 0; i < 3; ++i) {
         d[i] = g.x[i] - x0[i];
     }
-    for (int i = 0; i < 3; ++i)
-    {
+    for (int i = 0; i < 3; ++i) {
         assert_true(fabs(a.x[i] - g.x[i]) < 1e-8 * norm3(d));
         assert_true(fabs(a.w[i] - g.w[i]) < 1e-7 * norm3(g.w));
     }
-    for (int i = 0; i < 4; ++i)
-    {
+    for (int i = 0; i < 4; ++i) {
         assert_true(fabs(a.q[i] - g.q[i]) < 1e-8);
     }
 }
@@ -175,15 +169,13 @@ static void test_error_falls_with_tolerance(void **state)
     c.atol_th = 1e-13;
     assert_int_equal(ipe_evolve_apply(&c, &b, &f, T, NULL, &ref, NULL), IPE_SUCCESS);
     double d[3];
-    for (int i = 0; i < 3; ++i)
-    {
+    for (int i = 0; i < 3; ++i) {
         d[i] = ref.x[i] - x0[i];
     }
     double err[2];
     long steps[2];
     const double rtol[2] = {1e-3, 1e-5};
-    for (int k = 0; k < 2; ++k)
-    {
+    for (int k = 0; k < 2; ++k) {
         ipe_control_default(&c, &b);
         c.rtol = rtol[k];
         c.atol_x = rtol[k] * 1e-3 * b.a[2];
@@ -192,8 +184,7 @@ static void test_error_falls_with_tolerance(void **state)
         ipe_counters cnt = {0, 0, 0};
         assert_int_equal(ipe_evolve_apply(&c, &b, &f, T, NULL, &s, &cnt), IPE_SUCCESS);
         double e[3];
-        for (int i = 0; i < 3; ++i)
-        {
+        for (int i = 0; i < 3; ++i) {
             e[i] = s.x[i] - ref.x[i];
         }
         err[k] = norm3(e) / norm3(d);
@@ -263,8 +254,7 @@ static void test_model_selection(void **state)
     assert_int_equal(ipe_scales_select_model(&b, &f, 1e3 * sc.tau_max, 1e-2, &m, &e), IPE_SUCCESS);
     assert_int_equal(m, IPE_MODEL_INERTIA_FREE);
     assert_true(fabs(e - 1e-3) < 1e-12);
-    assert_int_equal(ipe_scales_select_model(&b, &f, 10.0 * sc.tau_max, 1e-2, &m, &e),
-                     IPE_SUCCESS);
+    assert_int_equal(ipe_scales_select_model(&b, &f, 10.0 * sc.tau_max, 1e-2, &m, &e), IPE_SUCCESS);
     assert_int_equal(m, IPE_MODEL_COUPLED);
     const ipe_fluid v = problem_vacuum();
     assert_int_equal(ipe_scales_select_model(&b, &v, 1.0, 1e-2, &m, NULL), IPE_SUCCESS);

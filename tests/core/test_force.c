@@ -403,8 +403,7 @@ static void test_fluid_rotation_half_vorticity(void **state)
     memset(f.L, 0, sizeof f.L); /* L = [W]x: du_i/dx_j = eps_ikj W_k */
     f.L[1] = -W[2], f.L[2] = W[1], f.L[3] = W[2], f.L[5] = -W[0], f.L[6] = -W[1], f.L[7] = W[0];
     ipe_fluid_rotation(&f, Om);
-    for (int i = 0; i < 3; ++i)
-    {
+    for (int i = 0; i < 3; ++i) {
         assert_true(fabs(Om[i] - W[i]) < 1e-15);
     }
 }

@@ -23,11 +23,9 @@ static void coupled_mass_matrix(double M[36])
     const double J[9] = {1.0, 0.1, -0.05, 0.1, 0.8, 0.02, -0.05, 0.02, 0.6};
     const double rx[9] = {0.0, -r[2], r[1], r[2], 0.0, -r[0], -r[1], r[0], 0.0};
     memset(M, 0, 36 * sizeof(double));
-    for (int i = 0; i < 3; ++i)
-    {
+    for (int i = 0; i < 3; ++i) {
         M[6 * i + i] = m;
-        for (int j = 0; j < 3; ++j)
-        {
+        for (int j = 0; j < 3; ++j) {
             M[6 * i + 3 + j] = -m * rx[3 * i + j];
             M[6 * (3 + i) + j] = m * rx[3 * i + j];
             M[6 * (3 + i) + 3 + j] = J[3 * i + j];
@@ -42,13 +40,10 @@ static void test_chol_reconstructs_and_solves(void **state)
     double M[36], L[36];
     coupled_mass_matrix(M);
     assert_int_equal(ipe_chol(6, M, L), 0);
-    for (int i = 0; i < 6; ++i)
-    {
-        for (int j = 0; j < 6; ++j)
-        {
+    for (int i = 0; i < 6; ++i) {
+        for (int j = 0; j < 6; ++j) {
             double s = 0.0;
-            for (int k = 0; k < 6; ++k)
-            {
+            for (int k = 0; k < 6; ++k) {
                 s += L[6 * i + k] * L[6 * j + k];
             }
             assert_true(fabs(s - M[6 * i + j]) < 1e-14);
@@ -56,17 +51,14 @@ static void test_chol_reconstructs_and_solves(void **state)
     }
     const double x[6] = {1.0, -2.0, 0.5, 3.0, -1.0, 0.25};
     double b[6];
-    for (int i = 0; i < 6; ++i)
-    {
+    for (int i = 0; i < 6; ++i) {
         b[i] = 0.0;
-        for (int j = 0; j < 6; ++j)
-        {
+        for (int j = 0; j < 6; ++j) {
             b[i] += M[6 * i + j] * x[j];
         }
     }
     ipe_chol_solve(6, L, b);
-    for (int i = 0; i < 6; ++i)
-    {
+    for (int i = 0; i < 6; ++i) {
         assert_true(fabs(b[i] - x[i]) < 1e-13);
     }
 }
@@ -87,13 +79,10 @@ static void test_sym_eig(void **state)
     double A[36], Q[36], w[6];
     coupled_mass_matrix(A);
     assert_int_equal(ipe_sym_eig(6, A, w, Q), 0);
-    for (int i = 0; i < 6; ++i)
-    {
-        for (int j = 0; j < 6; ++j)
-        {
+    for (int i = 0; i < 6; ++i) {
+        for (int j = 0; j < 6; ++j) {
             double aq = 0.0, qtq = 0.0;
-            for (int k = 0; k < 6; ++k)
-            {
+            for (int k = 0; k < 6; ++k) {
                 aq += A[6 * i + k] * Q[6 * k + j];
                 qtq += Q[6 * k + i] * Q[6 * k + j];
             }
@@ -114,31 +103,24 @@ static void test_modes_diagonalise_drag_system(void **state)
     ipe_modes md;
     assert_int_equal(ipe_modes_init(&md, M, D), IPE_SUCCESS);
     assert_int_equal(ipe_chol(6, M, L), 0);
-    for (int c = 0; c < 6; ++c)
-    {
+    for (int c = 0; c < 6; ++c) {
         assert_true(md.lam[c] > 0.0);
-        if (c)
-        {
+        if (c) {
             assert_true(md.lam[c] >= md.lam[c - 1]);
         }
         double col[6]; /* A s_c = M^-1 (D s_c) */
-        for (int i = 0; i < 6; ++i)
-        {
+        for (int i = 0; i < 6; ++i) {
             col[i] = D[i] * md.S[6 * i + c];
         }
         ipe_chol_solve(6, L, col);
-        for (int i = 0; i < 6; ++i)
-        {
+        for (int i = 0; i < 6; ++i) {
             assert_true(fabs(col[i] - md.lam[c] * md.S[6 * i + c]) < 1e-12 * md.lam[5]);
         }
     }
-    for (int i = 0; i < 6; ++i)
-    {
-        for (int j = 0; j < 6; ++j)
-        {
+    for (int i = 0; i < 6; ++i) {
+        for (int j = 0; j < 6; ++j) {
             double s = 0.0;
-            for (int k = 0; k < 6; ++k)
-            {
+            for (int k = 0; k < 6; ++k) {
                 s += md.S[6 * i + k] * md.Si[6 * k + j];
             }
             assert_true(fabs(s - (i == j)) < 1e-12);
@@ -153,18 +135,16 @@ static void test_modes_sphere_rates(void **state)
     (void)state;
     const double a = 1e-6, m = 2560.0 * 4.0 / 3.0 * M_PI * a * a * a, J = 0.4 * m * a * a;
     double M[36] = {0.0};
-    for (int i = 0; i < 3; ++i)
-    {
+    for (int i = 0; i < 3; ++i) {
         M[7 * i] = m;
         M[7 * (i + 3)] = J;
     }
-    const double D[6] = {6 * M_PI * a, 6 * M_PI * a, 6 * M_PI * a,
+    const double D[6] = {6 * M_PI * a,         6 * M_PI * a,         6 * M_PI * a,
                          8 * M_PI * a * a * a, 8 * M_PI * a * a * a, 8 * M_PI * a * a * a};
     ipe_modes md;
     assert_int_equal(ipe_modes_init(&md, M, D), IPE_SUCCESS);
     const double rt = 6 * M_PI * a / m, rr = 8 * M_PI * a * a * a / J;
-    for (int i = 0; i < 3; ++i)
-    {
+    for (int i = 0; i < 3; ++i) {
         assert_true(fabs(md.lam[i] / rt - 1.0) < 1e-12);
         assert_true(fabs(md.lam[i + 3] / rr - 1.0) < 1e-12);
     }

@@ -42,12 +42,11 @@ static ipe_body make_body(ipe_params p)
     return b;
 }
 
-typedef struct
-{
+typedef struct {
     ipe_model model;
     double rtol;
     double t_end;
-    double phi1;          /* deg */
+    double phi1; /* deg */
     double x0[3];
     ipe_init_mode v_mode;
     ipe_scene_kind kind;
@@ -79,19 +78,18 @@ static ipe_run_result run(const ipe_body *b, const run_spec *r)
     ipe_state s;
     char msg[IPE_MSG_LEN];
     const double g[3] = {0, -G_ACC, 0};
-    switch (r->kind)
-    {
-    case IPE_SCENE_VACUUM:
-        ipe_scene_vacuum(&sc, g);
-        break;
-    case IPE_SCENE_LINEAR:
-        ipe_scene_shear(&sc, AIR_RHO, AIR_MU, g, r->gd);
-        break;
-    case IPE_SCENE_POISEUILLE:
-        ipe_scene_poiseuille(&sc, AIR_RHO, AIR_MU, g, 4.2e-3, 0.485);
-        break;
-    default:
-        ipe_scene_still(&sc, AIR_RHO, AIR_MU, g);
+    switch (r->kind) {
+        case IPE_SCENE_VACUUM:
+            ipe_scene_vacuum(&sc, g);
+            break;
+        case IPE_SCENE_LINEAR:
+            ipe_scene_shear(&sc, AIR_RHO, AIR_MU, g, r->gd);
+            break;
+        case IPE_SCENE_POISEUILLE:
+            ipe_scene_poiseuille(&sc, AIR_RHO, AIR_MU, g, 4.2e-3, 0.485);
+            break;
+        default:
+            ipe_scene_still(&sc, AIR_RHO, AIR_MU, g);
     }
     ipe_control_default(&c, b);
     c.model = r->model;
@@ -207,8 +205,7 @@ static void test_vacuum_no_rotation(void **state)
     r.model = IPE_MODEL_BARYCENTRE;
     c = run(&bi, &r);
     ipe_quat_from_euler(-45.0 * DEG, 0.0, 0.0, q0);
-    for (int i = 0; i < 4; ++i)
-    {
+    for (int i = 0; i < 4; ++i) {
         assert_true(fabs(a.s.q[i] - q0[i]) < 1e-12);
         assert_true(fabs(c.s.q[i] - q0[i]) < 1e-12);
     }
@@ -243,8 +240,8 @@ static void test_sec41_947_410(void **state)
     r.t_end = 100.0;
     h = run(&bh, &r);
     in = run(&bi, &r);
-    printf("  [Sec. 4.1.1] t = 100 s (t_hat %.0f): hom x1 %.2f, inh x1 %.2f d_eq\n",
-           100.0 / tref, h.s.x[0] / 1e-6, in.s.x[0] / 1e-6);
+    printf("  [Sec. 4.1.1] t = 100 s (t_hat %.0f): hom x1 %.2f, inh x1 %.2f d_eq\n", 100.0 / tref,
+           h.s.x[0] / 1e-6, in.s.x[0] / 1e-6);
     if (!(fabs(h.s.x[0] / 1e-6 - 947.0) < 0.5))
         fail_msg("homogeneous lambda 12: x_hat1 %.3f, paper 947", h.s.x[0] / 1e-6);
     if (!(fabs(in.s.x[0] / 1e-6 - 410.0) < 0.5))
@@ -268,14 +265,12 @@ static void test_sec41_trends(void **state)
     r.phi1 = -45.0;
     r.rtol = 1e-4;
     r.t_end = 100.0;
-    for (int k = 0; k < 6; ++k)
-    {
+    for (int k = 0; k < 6; ++k) {
         const ipe_body b = make_body(sec41_params(12.0, rr[k], 0));
         ipe_run_result res;
         r.t_end = 300.0;
         res = run(&b, &r);
-        if (k > 0)
-        {
+        if (k > 0) {
             assert_true(res.aligned);
             assert_true(res.t_align < ta_prev);
             ta_prev = res.t_align;
@@ -285,8 +280,7 @@ static void test_sec41_trends(void **state)
         assert_true(res.s.x[0] < x1_prev);
         x1_prev = res.s.x[0];
     }
-    for (int k = 0; k < 4; ++k)
-    {
+    for (int k = 0; k < 4; ++k) {
         const ipe_body b6 = make_body(sec41_params(lams[k], 1.5, 0));
         const ipe_body b8 = make_body(sec41_params(lams[k], 1.5, 1));
         ipe_run_result a6, a8;
@@ -294,10 +288,10 @@ static void test_sec41_trends(void **state)
         a6 = run(&b6, &r);
         a8 = run(&b8, &r);
         assert_true(a6.aligned && a8.aligned);
-        if (lams[k] == 12.0)
-        {
+        if (lams[k] == 12.0) {
             printf("  [Sec. 4.1.1/4.1.2] lambda 12 aligned (1 deg) at t_hat %.0f (0.6 d_eq) "
-                   "and %.0f (0.8 a1)\n", a6.t_align / tref, a8.t_align / tref);
+                   "and %.0f (0.8 a1)\n",
+                   a6.t_align / tref, a8.t_align / tref);
             assert_true(a6.t_align / tref > 8000.0);
             assert_true(a8.t_align / tref < 4500.0);
         }
@@ -335,7 +329,8 @@ static void test_sec42_corners(void **state)
     const double c_long = sec42_cos(12.0, 0.9, 0.9), c_short = sec42_cos(1.5, 0.9, 0.9);
     (void)state;
     printf("  [Sec. 4.2] cos x1 (t_hat 500): lambda 6 small/near %.3f, large/far %.3f; "
-           "large/far lambda 1.5 %.3f, 12 %.3f\n", c_small, c_big, c_short, c_long);
+           "large/far lambda 1.5 %.3f, 12 %.3f\n",
+           c_small, c_big, c_short, c_long);
     assert_true(c_small > 0.69 && c_small < sqrt(0.5));
     assert_true(c_big < c_small);
     assert_true(c_long > c_big);
@@ -357,8 +352,7 @@ static void test_shear_mcrit_bracket(void **state)
     r.rtol = 1e-4;
     r.t_end = 1.0;
     r.phi1 = 90.0;
-    for (int k = 0; k < 3; ++k)
-    {
+    for (int k = 0; k < 3; ++k) {
         const ipe_body b = make_body(problem_shear_params(ms[k]));
         const ipe_run_result res = run(&b, &r);
         printf("  [Sec. 4.3] mhat %.2f: %d flips in 1 s, full rotation t_hat %.1f\n", ms[k],
@@ -395,8 +389,7 @@ static double mcrit(double lambda)
     r.t_end = 1.0;
     r.phi1 = 90.0;
     r.stop_after_flips = 3;
-    for (int it = 0; it < 12; ++it)
-    {
+    for (int it = 0; it < 12; ++it) {
         const double m = 0.5 * (lo + hi);
         ipe_params p = problem_shear_params(m);
         const double a3 = p.d_eq / (2.0 * cbrt(lambda));
@@ -438,8 +431,7 @@ static void pipe_runs(ipe_init_mode v_mode, double x_wall[3], double t_wall[3], 
     r.wall = IPE_WALL_CENTRE;
     r.rtol = 1e-5; /* x_hat1 at the wall converged to 0.01 d_eq */
     r.t_end = 10.0;
-    for (int k = 0; k < 3; ++k)
-    {
+    for (int k = 0; k < 3; ++k) {
         const ipe_body b = make_body(problem_pipe_params(ms[k]));
         const ipe_run_result res = run(&b, &r);
         assert_true(res.wall);
@@ -457,8 +449,8 @@ static void test_pipe_3788_4846(void **state)
     pipe_runs(IPE_INIT_FLUID, xf, tf, nf);
     pipe_runs(IPE_INIT_REST, xr, tr, nr);
     printf("  [Sec. 4.4] start at fluid velocity: %.1f and %.1f d_eq (paper 3788, 4846); "
-           "at rest: %.1f and %.1f; wall at %.2f-%.2f s\n", xf[2] - xf[1], xf[2] - xf[0],
-           xr[2] - xr[1], xr[2] - xr[0], tf[0], tf[2]);
+           "at rest: %.1f and %.1f; wall at %.2f-%.2f s\n",
+           xf[2] - xf[1], xf[2] - xf[0], xr[2] - xr[1], xr[2] - xr[0], tf[0], tf[2]);
     for (int k = 0; k < 3; ++k)
         assert_true(tf[k] > 1.5 && tf[k] < 2.5); /* "about 2 s" */
     if (!(fabs(xf[2] - xf[1] - 3788.0) < 2.0))

@@ -20,8 +20,7 @@ static void test_uniform_moments(void **state)
     uint64_t s = 42;
     const int n = 200000;
     double m = 0.0, v = 0.0;
-    for (int i = 0; i < n; ++i)
-    {
+    for (int i = 0; i < n; ++i) {
         const double u = ipe_random_uniform(&s);
         assert_true(u >= 0.0 && u < 1.0);
         m += u;
@@ -41,22 +40,19 @@ static void test_orientation_isotropic(void **state)
     (void)state;
     const int n = 100000;
     double m1[3] = {0}, m2[3] = {0}, s21 = 0.0, s21sq = 0.0;
-    for (int k = 0; k < n; ++k)
-    {
+    for (int k = 0; k < n; ++k) {
         double q[4], R[9];
         ipe_random_orientation(ipe_random_mix((uint64_t)k), q);
         assert_true(fabs(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3] - 1.0) < 1e-14);
         ipe_quat_to_matrix(q, R);
-        for (int i = 0; i < 3; ++i)
-        {
+        for (int i = 0; i < 3; ++i) {
             m1[i] += R[i];
             m2[i] += R[i] * R[i];
         }
         s21 += R[3];
         s21sq += R[3] * R[3];
     }
-    for (int i = 0; i < 3; ++i)
-    {
+    for (int i = 0; i < 3; ++i) {
         assert_true(fabs(m1[i] / n) < 5.0 * sqrt(1.0 / 3.0 / n));
         assert_true(fabs(m2[i] / n - 1.0 / 3.0) < 5.0 * sqrt(4.0 / 45.0 / n));
     }

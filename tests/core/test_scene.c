@@ -25,12 +25,11 @@
 
 #define DEG (M_PI / 180.0)
 
-#define CHECK_CLOSE(a, b, tol)                                                                  \
-    do                                                                                          \
-    {                                                                                           \
-        const double a_ = (a), b_ = (b), t_ = (tol);                                            \
-        if (!(fabs(a_ - b_) <= t_))                                                              \
-            fail_msg("%s = %.12g, expected %.12g within %.3g", #a, a_, b_, t_);                  \
+#define CHECK_CLOSE(a, b, tol)                                                                     \
+    do {                                                                                           \
+        const double a_ = (a), b_ = (b), t_ = (tol);                                               \
+        if (!(fabs(a_ - b_) <= t_))                                                                \
+            fail_msg("%s = %.12g, expected %.12g within %.3g", #a, a_, b_, t_);                    \
     } while (0)
 
 static ipe_body make_body(ipe_params p)
@@ -84,13 +83,12 @@ static void test_poiseuille_sampling(void **state)
     ipe_scene sc;
     ipe_fluid f;
     const double g[3] = {0.0, -G_ACC, 0.0}, D = 4.2e-3, U = 0.485, R = 0.5 * D;
-    const double pts[4][3] = {{0, 0, 0}, {0.3, -1.65e-3, 0}, {-1.0, 0.7e-3, -1.1e-3},
-                              {2.0, 0, 2.0e-3}};
+    const double pts[4][3] = {
+        {0, 0, 0}, {0.3, -1.65e-3, 0}, {-1.0, 0.7e-3, -1.1e-3}, {2.0, 0, 2.0e-3}};
     (void)state;
     ipe_scene_poiseuille(&sc, AIR_RHO, AIR_MU, g, D, U);
     assert_int_equal(ipe_scene_check(&sc, NULL, 0), IPE_SUCCESS);
-    for (int k = 0; k < 4; ++k)
-    {
+    for (int k = 0; k < 4; ++k) {
         const double *x = pts[k], r2 = x[1] * x[1] + x[2] * x[2];
         assert_int_equal(ipe_scene_sample(&sc, x, 0.0, &f), IPE_SUCCESS);
         CHECK_CLOSE(f.u[0], 2.0 * U * (1.0 - r2 / (R * R)), 1e-14);
@@ -134,8 +132,7 @@ static void test_linear_still_vacuum_sampling(void **state)
     (void)state;
     ipe_scene_linear(&sc, AIR_RHO, AIR_MU, g, u0, L);
     assert_int_equal(ipe_scene_sample(&sc, x, 1.0, &f), IPE_SUCCESS);
-    for (int i = 0; i < 3; ++i)
-    {
+    for (int i = 0; i < 3; ++i) {
         double u = u0[i];
         for (int j = 0; j < 3; ++j)
             u += L[3 * i + j] * x[j];
@@ -193,8 +190,7 @@ static void test_errors(void **state)
         ipe_init_default(&in);
         in.x[1] = -2.1e-3 + 0.5 * b.a[0]; /* the long axis along x2 pokes through the wall */
         in.euler[0] = -90.0 * DEG;
-        assert_int_equal(ipe_scene_initial_state(&sc, &b, &in, &s, msg, sizeof msg),
-                         IPE_SUCCESS);
+        assert_int_equal(ipe_scene_initial_state(&sc, &b, &in, &s, msg, sizeof msg), IPE_SUCCESS);
         ipe_run_opts_default(&o, 0.1);
         o.wall = IPE_WALL_SURFACE;
         assert_int_equal(ipe_scene_run(&sc, &b, &c, &s, &o, &res, msg, sizeof msg), IPE_EINVAL);
@@ -206,8 +202,7 @@ static void test_errors(void **state)
         /* inertia-free initial velocities need a fluid */
         ipe_scene_vacuum(&sc, g);
         in.w_mode = IPE_INIT_FLUID;
-        assert_int_equal(ipe_scene_initial_state(&sc, &b, &in, &s, msg, sizeof msg),
-                         IPE_EINVAL);
+        assert_int_equal(ipe_scene_initial_state(&sc, &b, &in, &s, msg, sizeof msg), IPE_EINVAL);
         assert_non_null(strstr(msg, "vacuum"));
     }
 }
@@ -224,12 +219,10 @@ static void test_wall_gap(void **state)
     ipe_scene_poiseuille(&sc, AIR_RHO, AIR_MU, g, 2.0 * R, 0.485);
     ipe_quat_from_euler(-90.0 * DEG, 0.0, 0.0, q); /* long axis along -x2 */
     CHECK_CLOSE(ipe_scene_wall_gap(&sc, &b, IPE_WALL_CENTRE, x, q), R - 1.0e-3, 1e-15);
-    CHECK_CLOSE(ipe_scene_wall_gap(&sc, &b, IPE_WALL_SURFACE, x, q), R - 1.0e-3 - b.a[0],
-                1e-15);
+    CHECK_CLOSE(ipe_scene_wall_gap(&sc, &b, IPE_WALL_SURFACE, x, q), R - 1.0e-3 - b.a[0], 1e-15);
     ipe_quat_from_euler(0.0, 0.0, 0.0, q); /* long axis along x1 */
-    x[1] = 0.6e-3, x[2] = -0.8e-3;        /* r = 1 mm, off the x1-x2 plane */
-    CHECK_CLOSE(ipe_scene_wall_gap(&sc, &b, IPE_WALL_SURFACE, x, q), R - 1.0e-3 - b.a[2],
-                1e-15);
+    x[1] = 0.6e-3, x[2] = -0.8e-3;         /* r = 1 mm, off the x1-x2 plane */
+    CHECK_CLOSE(ipe_scene_wall_gap(&sc, &b, IPE_WALL_SURFACE, x, q), R - 1.0e-3 - b.a[2], 1e-15);
     assert_true(isinf(ipe_scene_wall_gap(&sc, &b, IPE_WALL_NONE, x, q)));
 }
 
@@ -256,8 +249,7 @@ static void test_initial_state(void **state)
     ipe_scene_sample(&sc, in.x, 0.0, &f);
     ipe_dynamics_inertia_free(&b, &f, s.x, s.q, v, w);
     ipe_quat_from_euler(in.euler[0], in.euler[1], in.euler[2], qe);
-    for (int i = 0; i < 3; ++i)
-    {
+    for (int i = 0; i < 3; ++i) {
         CHECK_CLOSE(s.v[i], f.u[i], 0.0);
         CHECK_CLOSE(s.w[i], w[i], 0.0);
         CHECK_CLOSE(s.x[i], in.x[i], 0.0);
@@ -276,8 +268,7 @@ static void test_initial_state(void **state)
 }
 
 /* Output records arrive at exactly k dt_out, start and end included, in order. */
-typedef struct
-{
+typedef struct {
     int n, n_out, bad_order, bad_time;
     double last_t, dt;
 } out_log;
@@ -288,8 +279,7 @@ static int log_out(void *user, const ipe_record *r)
     if (r->t < l->last_t)
         l->bad_order++;
     l->last_t = r->t;
-    if (r->event & IPE_EVENT_OUTPUT)
-    {
+    if (r->event & IPE_EVENT_OUTPUT) {
         const double k = floor(r->t / l->dt + 0.5);
         if (fabs(r->t - k * l->dt) > 1e-15 * (1.0 + r->t))
             l->bad_time++;
@@ -333,8 +323,7 @@ static void test_output_times(void **state)
 /* CASES §A4: still air, inertia-free, inclusion on the long axis: the heavy end turns down
  * as tan(theta/2) = tan(theta0/2) exp(-t/tau_g), tau_g = C_perp (1 + lambda^2)/(m g l), and
  * the particle ends settling heavy end first at (m - rho_f V) g / (pi mu a3 K11). */
-typedef struct
-{
+typedef struct {
     double tan0, tau, maxerr;
 } align_log;
 
@@ -524,8 +513,7 @@ static void test_wall_contact_location(void **state)
     in.euler[0] = -90.0 * DEG;
     in.v_mode = IPE_INIT_FLUID;
     ipe_scene_initial_state(&sc, &b, &in, &s, NULL, 0);
-    for (int mode = IPE_WALL_CENTRE; mode <= IPE_WALL_SURFACE; ++mode)
-    {
+    for (int mode = IPE_WALL_CENTRE; mode <= IPE_WALL_SURFACE; ++mode) {
         ipe_run_opts_default(&o, 5.0);
         o.wall = (ipe_wall_mode)mode;
         o.t_tol = 1e-9;

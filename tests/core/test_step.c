@@ -23,22 +23,19 @@ static ipe_body make_body(ipe_params p)
     ipe_body b;
     char msg[IPE_MSG_LEN];
     const int status = ipe_body_init(&b, &p, msg, sizeof msg);
-    if (status < 0)
-    {
+    if (status < 0) {
         fail_msg("ipe_body_init: %s", msg);
     }
     return b;
 }
 
 /* n fixed steps of size h; returns the status of the first failure. */
-static int run_fixed(const ipe_step_type *t, const ipe_body *b, ipe_model model,
-                     const ipe_fluid *f, double h, int n, ipe_state *s)
+static int run_fixed(const ipe_step_type *t, const ipe_body *b, ipe_model model, const ipe_fluid *f,
+                     double h, int n, ipe_state *s)
 {
-    for (int i = 0; i < n; ++i)
-    {
+    for (int i = 0; i < n; ++i) {
         const int status = ipe_step_apply(t, b, model, f, h, s, s, NULL, NULL);
-        if (status < 0)
-        {
+        if (status < 0) {
             return status;
         }
     }
@@ -66,8 +63,7 @@ static void test_etd2_exact_settling_any_step(void **state)
     ipe_scales sc;
     assert_int_equal(ipe_scales_compute(&b, &f, &sc), IPE_SUCCESS);
     const double steps[] = {0.3 * sc.tau_min, 10.0 * sc.tau_max, 1e6 * sc.tau_max};
-    for (size_t k = 0; k < sizeof steps / sizeof steps[0]; ++k)
-    {
+    for (size_t k = 0; k < sizeof steps / sizeof steps[0]; ++k) {
         ipe_state s = at_rest(0.3, 1.1, -0.7); /* fully 3-D orientation */
         const ipe_state s0 = s;
         const double h = steps[k];
@@ -78,8 +74,7 @@ static void test_etd2_exact_settling_any_step(void **state)
         ipe_quat_to_matrix(s0.q, R);
         ipe_mv3(R, f.g, g_b);
         const double t = n * h;
-        for (int i = 0; i < 3; ++i)
-        {
+        for (int i = 0; i < 3; ++i) {
             const double drag = f.mu * b.Dt_b[i], tau = b.m / drag;
             const double vinf = (b.m - f.rho * b.V) * g_b[i] / drag;
             v_b[i] = vinf * -expm1(-t / tau);
@@ -89,13 +84,11 @@ static void test_etd2_exact_settling_any_step(void **state)
         ipe_mtv3(R, x_b, x);
         ipe_mtv3(R, v_b, v);
         const double xs = sqrt(ipe_dot3(x, x)), vs = sqrt(ipe_dot3(v, v));
-        for (int i = 0; i < 3; ++i)
-        {
+        for (int i = 0; i < 3; ++i) {
             assert_true(fabs(s.x[i] - x[i]) < 1e-10 * xs);
             assert_true(fabs(s.v[i] - v[i]) < 1e-10 * vs);
         }
-        for (int i = 0; i < 4; ++i)
-        {
+        for (int i = 0; i < 4; ++i) {
             assert_true(fabs(s.q[i] - s0.q[i]) < 1e-14);
         }
     }
@@ -103,8 +96,8 @@ static void test_etd2_exact_settling_any_step(void **state)
 
 /* Stability where explicit methods fail: the inhomogeneous CASES B particle settling from
  * rest at phi1 = -45 deg with a slight spin (1 rad/s about each axis, so that every drag mode,
- * including the fastest, spin about the long axis, is excited). RK4's stability interval on the negative
- * real axis is [-2.785, 0]: at h = 0.9 * 2.785 tau_min it settles, at 1.5 * 2.785 tau_min
+ * including the fastest, spin about the long axis, is excited). RK4's stability interval on the
+ * negative real axis is [-2.785, 0]: at h = 0.9 * 2.785 tau_min it settles, at 1.5 * 2.785 tau_min
  * it blows up (a non-finite result is reported, never returned). etd2 at 1e6 tau_min is fine. */
 static void test_rk4_stability_limit(void **state)
 {
@@ -139,14 +132,12 @@ static void test_rk4_stability_limit(void **state)
 static double state_distance(const ipe_state *a, const ipe_state *c, const ipe_state *s0)
 {
     double dx = 0.0, dv = 0.0, dq = 0.0, dw = 0.0, sx = 0.0, sv = 0.0, sw = 0.0;
-    for (int i = 0; i < 3; ++i)
-    {
+    for (int i = 0; i < 3; ++i) {
         dx += pow(a->x[i] - c->x[i], 2), sx += pow(a->x[i] - s0->x[i], 2);
         dv += pow(a->v[i] - c->v[i], 2), sv += pow(a->v[i], 2);
         dw += pow(a->w[i] - c->w[i], 2), sw += pow(a->w[i], 2);
     }
-    for (int i = 0; i < 4; ++i)
-    {
+    for (int i = 0; i < 4; ++i) {
         dq += pow(a->q[i] - c->q[i], 2);
     }
     return sqrt(dx / sx) + sqrt(dv / sv) + sqrt(dq) + sqrt(dw / sw);
@@ -159,20 +150,17 @@ static double observed_order(const ipe_step_type *t, int n0)
     ipe_fluid f = problem_shear(726.0, x0);
     f.g[1] = -G_ACC;
     ipe_scales sc;
-    if (ipe_scales_compute(&b, &f, &sc) != IPE_SUCCESS)
-    {
+    if (ipe_scales_compute(&b, &f, &sc) != IPE_SUCCESS) {
         fail();
     }
     ipe_state s0 = problem_generic_state();
     memcpy(s0.x, x0, sizeof s0.x);
     const double T = 4.0 * sc.tau_max;
     ipe_state y[3];
-    for (int k = 0; k < 3; ++k)
-    {
+    for (int k = 0; k < 3; ++k) {
         const int n = n0 << k;
         y[k] = s0;
-        if (run_fixed(t, &b, IPE_MODEL_COUPLED, &f, T / n, n, &y[k]) != IPE_SUCCESS)
-        {
+        if (run_fixed(t, &b, IPE_MODEL_COUPLED, &f, T / n, n, &y[k]) != IPE_SUCCESS) {
             fail();
         }
     }
@@ -218,9 +206,8 @@ static void test_etd2_stiff_limit_is_inertia_free(void **state)
     assert_int_equal(run_fixed(ipe_step_etd2, &b, IPE_MODEL_COUPLED, &f, T / 200, 200, &a),
                      IPE_SUCCESS);
     assert_int_equal(ipe_dynamics_inertia_free(&b, &f, c.x, c.q, c.v, c.w), IPE_SUCCESS);
-    assert_int_equal(
-        run_fixed(ipe_step_dopri5, &b, IPE_MODEL_INERTIA_FREE, &f, T / 2000, 2000, &c),
-        IPE_SUCCESS);
+    assert_int_equal(run_fixed(ipe_step_dopri5, &b, IPE_MODEL_INERTIA_FREE, &f, T / 2000, 2000, &c),
+                     IPE_SUCCESS);
     double ea[3], ec[3], cr[3];
     ipe_quat_axis1(a.q, ea);
     ipe_quat_axis1(c.q, ec);
@@ -230,8 +217,7 @@ static void test_etd2_stiff_limit_is_inertia_free(void **state)
     assert_true(angle < 1e-3);
     assert_true(fabs(ea[0] - cos(M_PI / 4)) > 0.05); /* it did turn: the check is not idle */
     const double ds = sqrt(ipe_dot3(c.x, c.x));
-    for (int i = 0; i < 3; ++i)
-    {
+    for (int i = 0; i < 3; ++i) {
         assert_true(fabs(a.x[i] - c.x[i]) < 1e-3 * ds);
     }
 }
@@ -247,19 +233,19 @@ static void test_step_errors(void **state)
     ipe_state out;
     memset(&out, 0x5a, sizeof out);
     const ipe_state guard = out;
-    assert_int_equal(ipe_step_apply(ipe_step_etd2, &b, IPE_MODEL_COUPLED, &f, 0.0, &s, &out,
-                                    NULL, NULL),
-                     IPE_EINVAL);
-    assert_int_equal(ipe_step_apply(ipe_step_etd2, &b, IPE_MODEL_COUPLED, &f, NAN, &s, &out,
-                                    NULL, NULL),
-                     IPE_EINVAL);
-    assert_int_equal(ipe_step_apply(ipe_step_etd2, &b, IPE_MODEL_INERTIA_FREE, &f, 1e-6, &s,
-                                    &out, NULL, NULL),
-                     IPE_EMODEL);
+    assert_int_equal(
+        ipe_step_apply(ipe_step_etd2, &b, IPE_MODEL_COUPLED, &f, 0.0, &s, &out, NULL, NULL),
+        IPE_EINVAL);
+    assert_int_equal(
+        ipe_step_apply(ipe_step_etd2, &b, IPE_MODEL_COUPLED, &f, NAN, &s, &out, NULL, NULL),
+        IPE_EINVAL);
+    assert_int_equal(
+        ipe_step_apply(ipe_step_etd2, &b, IPE_MODEL_INERTIA_FREE, &f, 1e-6, &s, &out, NULL, NULL),
+        IPE_EMODEL);
     f.u[0] = NAN;
-    assert_int_equal(ipe_step_apply(ipe_step_etd2, &b, IPE_MODEL_COUPLED, &f, 1e-6, &s, &out,
-                                    NULL, NULL),
-                     IPE_ENONFINITE);
+    assert_int_equal(
+        ipe_step_apply(ipe_step_etd2, &b, IPE_MODEL_COUPLED, &f, 1e-6, &s, &out, NULL, NULL),
+        IPE_ENONFINITE);
     assert_memory_equal(&out, &guard, sizeof out);
 
     const ipe_step_type *t = NULL;
