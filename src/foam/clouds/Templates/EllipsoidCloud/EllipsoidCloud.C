@@ -224,7 +224,10 @@ template<class CloudType>
 void Foam::EllipsoidCloud<CloudType>::readCounts()
 {
     const label nt = types_.size();
-    const label np = this->mesh().boundaryMesh().size();
+    // Per-patch counts over the non-processor patches only: they come first
+    // and are the same on every processor, while the number of processor
+    // patches differs between domains (lists of different sizes in a reduce)
+    const label np = this->mesh().boundaryMesh().nNonProcessor();
     injected0_.setSize(nt, 0);
     escaped0_.setSize(nt, 0);
     removed0_.setSize(nt, 0);
@@ -251,7 +254,12 @@ void Foam::EllipsoidCloud<CloudType>::readCounts()
     readList("injected", typeNames, injected0_);
     readList("escaped", typeNames, escaped0_);
     readList("removed", typeNames, removed0_);
-    readList("escapedOnPatch", this->mesh().boundaryMesh().names(), escapedOnPatch0_);
+    readList
+    (
+        "escapedOnPatch",
+        wordList(SubList<word>(this->mesh().boundaryMesh().names(), np)),
+        escapedOnPatch0_
+    );
 }
 
 
@@ -298,7 +306,14 @@ void Foam::EllipsoidCloud<CloudType>::writeCounts()
     writeList
     (
         "escapedOnPatch",
-        this->mesh().boundaryMesh().names(),
+        wordList
+        (
+            SubList<word>
+            (
+                this->mesh().boundaryMesh().names(),
+                this->mesh().boundaryMesh().nNonProcessor()
+            )
+        ),
         total(escapedOnPatch0_, escapedOnPatch_)
     );
 }
@@ -590,7 +605,7 @@ void Foam::EllipsoidCloud<CloudType>::info()
     CloudType::info();
 
     const label nt = types_.size();
-    const label np = this->mesh().boundaryMesh().size();
+    const label np = this->mesh().boundaryMesh().nNonProcessor(); // as readCounts
     labelList inFlight(nt, 0), impaction(nt, 0), interception(nt, 0);
     labelList depositedOnPatch(np, 0);
     for (const parcelType& p : *this)
