@@ -858,6 +858,8 @@ static int run_one(const cfg *c, run_setup *r, ipe_run_result *res, FILE *ts, ch
     c0 = clock();
     st = ipe_scene_run(&r->sc, &r->b, &r->ctl, &r->s0, &r->ro, res, err, errlen);
     *cpu = (double)(clock() - c0) / CLOCKS_PER_SEC;
+    /* w.err is set by write_row through r->ro.user */
+    // cppcheck-suppress knownConditionTrueFalse
     if (w.err) {
         snprintf(err, errlen, "error writing the time series");
         return IPE_EINVAL;
@@ -1002,7 +1004,7 @@ static int run_sweep(cfg *base, sweep_var *sv, int nsv, int pipe_both_inits)
         st = run_one(&c, &r, &res, NULL, err, sizeof err, &cpu);
         {
             long idx2 = pipe_both_inits ? k / 2 : k;
-            double vals[MAX_SWEEPS];
+            double vals[MAX_SWEEPS] = {0};
             for (i = nsv - 1; i >= 0; --i) {
                 vals[i] = sv[i].v[idx2 % sv[i].n];
                 idx2 /= sv[i].n;

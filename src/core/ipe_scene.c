@@ -185,12 +185,13 @@ int ipe_scene_sample(const ipe_scene *sc, const double x[3], double t, ipe_fluid
 double ipe_scene_wall_gap(const ipe_scene *sc, const ipe_body *b, ipe_wall_mode mode,
                           const double x[3], const double q[4])
 {
-    double r, n[3], gap;
+    double r, gap;
     if (sc->kind != IPE_SCENE_POISEUILLE || mode == IPE_WALL_NONE)
         return HUGE_VAL;
     r = sqrt(x[1] * x[1] + x[2] * x[2]);
     gap = 0.5 * sc->D - r;
     if (mode == IPE_WALL_SURFACE) {
+        double n[3];
         n[0] = 0.0;
         if (r > 0.0) {
             n[1] = x[1] / r;
@@ -297,14 +298,14 @@ static double norm3(const double a[3])
 
 double ipe_scene_angle_to_gravity(const ipe_body *b, const double q[4], const double g[3])
 {
-    double R[9], d[3], c, gn = norm3(g), rc = norm3(b->rC_b);
-    int i;
+    double R[9], c, gn = norm3(g), rc = norm3(b->rC_b);
     if (gn == 0.0)
         return 0.5 * M_PI;
     ipe_quat_to_matrix(q, R);
     if (rc > 0.0) {
+        double d[3];
         /* heavy end: rC = R^T rC_b (lab), normalised */
-        for (i = 0; i < 3; ++i)
+        for (int i = 0; i < 3; ++i)
             d[i] = (R[i] * b->rC_b[0] + R[3 + i] * b->rC_b[1] + R[6 + i] * b->rC_b[2]) / rc;
         c = dot3(d, g) / gn;
     } else {
@@ -430,7 +431,7 @@ static int locate(const run_ctx *r, ev_kind k, double t0, const ipe_state *s0, d
                   double g1, const ipe_state *s1, double tol, double *te, ipe_state *se)
 {
     double a = 0.0, ga = g0, bb = h, gb = g1;
-    int side = 0, it, st;
+    int side = 0, it;
     ipe_state sb = *s1;
     for (it = 0; it < 100 && bb - a > tol; ++it) {
         double m;
@@ -445,7 +446,7 @@ static int locate(const run_ctx *r, ev_kind k, double t0, const ipe_state *s0, d
             m = 0.5 * (a + bb);
         if (it % 8 == 7)
             m = 0.5 * (a + bb); /* guarantee progress */
-        st = advance(r, t0, m, &sm, 1);
+        const int st = advance(r, t0, m, &sm, 1);
         if (st < 0)
             return st;
         gm = ev_value(r, k, &sm);
