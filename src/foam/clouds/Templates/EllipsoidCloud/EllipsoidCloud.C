@@ -477,9 +477,10 @@ void Foam::EllipsoidCloud<CloudType>::checkParcelProperties
     double q[4];
     if (randomOrientation_)
     {
-        // A function of the position alone: the same on any decomposition
-        const vector x(parcel.position());
-        ipe_random_orientation(ipe_random_key(seed_, x.cdata()), q);
+        // A function of the release position alone, as the injection model
+        // gave it (not the tracked position, whose last bits depend on the
+        // mesh's tets): the same on any decomposition
+        ipe_random_orientation(ipe_random_key(seed_, parcel.x0().cdata()), q);
     }
     else
     {

@@ -24,6 +24,7 @@ Foam::EllipsoidParcel<ParcelType>::EllipsoidParcel(const EllipsoidParcel<ParcelT
     pendingTime_(p.pendingTime_),
     hNext_(p.hNext_),
     contact_(p.contact_),
+    x0_(p.x0_),
     ptype_(p.ptype_),
     fate_(p.fate_),
     depositPatch_(p.depositPatch_)
@@ -44,6 +45,7 @@ Foam::EllipsoidParcel<ParcelType>::EllipsoidParcel
     pendingTime_(p.pendingTime_),
     hNext_(p.hNext_),
     contact_(p.contact_),
+    x0_(p.x0_),
     ptype_(p.ptype_),
     fate_(p.fate_),
     depositPatch_(p.depositPatch_)

@@ -125,6 +125,11 @@ protected:
         //- Wall contact point at deposition [m]
         vector contact_;
 
+        //- Release position, exactly as the injection model gave it [m]:
+        //  the key of the random orientation (the tracked position differs
+        //  in the last bits between meshes and decompositions)
+        vector x0_;
+
         //- Particle type (index into the cloud's types)
         label ptype_;
 
@@ -177,6 +182,7 @@ public:
       + " pendingTime"
       + " hNext"
       + " (contactx contacty contactz)"
+      + " (x0x x0y x0z)"
       + " ptype"
       + " fate"
       + " depositPatch"
@@ -256,6 +262,7 @@ public:
             inline label& fate();
             inline label depositPatch() const;
             inline const vector& contact() const;
+            inline const vector& x0() const;
             inline scalar hNext() const;
 
             //- Long-axis (body axis 1) direction in the lab frame

@@ -25,6 +25,7 @@ inline Foam::EllipsoidParcel<ParcelType>::EllipsoidParcel
     pendingTime_(0),
     hNext_(0),
     contact_(Zero),
+    x0_(position),
     ptype_(0),
     fate_(fNew),
     depositPatch_(-1)
@@ -103,6 +104,13 @@ template<class ParcelType>
 inline const Foam::vector& Foam::EllipsoidParcel<ParcelType>::contact() const
 {
     return contact_;
+}
+
+
+template<class ParcelType>
+inline const Foam::vector& Foam::EllipsoidParcel<ParcelType>::x0() const
+{
+    return x0_;
 }
 
 

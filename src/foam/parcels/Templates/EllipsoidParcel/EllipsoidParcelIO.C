@@ -42,6 +42,7 @@ Foam::EllipsoidParcel<ParcelType>::EllipsoidParcel
     pendingTime_(0),
     hNext_(0),
     contact_(Zero),
+    x0_(Zero),
     ptype_(0),
     fate_(fNew),
     depositPatch_(-1)
@@ -52,7 +53,7 @@ Foam::EllipsoidParcel<ParcelType>::EllipsoidParcel
         if (is.format() == IOstream::ASCII)
         {
             is  >> q_ >> omega_ >> pending_ >> pendingTime_ >> hNext_
-                >> contact_ >> ptype_ >> fate_ >> depositPatch_;
+                >> contact_ >> x0_ >> ptype_ >> fate_ >> depositPatch_;
         }
         else if (!is.checkLabelSize<>() || !is.checkScalarSize<>())
         {
@@ -100,6 +101,8 @@ void Foam::EllipsoidParcel<ParcelType>::readFields(CloudType& c)
     c.checkFieldIOobject(c, hNext);
     IOField<vector> contact(c.fieldIOobject("contact", IOobject::MUST_READ), valid);
     c.checkFieldIOobject(c, contact);
+    IOField<vector> x0(c.fieldIOobject("x0", IOobject::MUST_READ), valid);
+    c.checkFieldIOobject(c, x0);
     IOField<label> ptype(c.fieldIOobject("ptype", IOobject::MUST_READ), valid);
     c.checkFieldIOobject(c, ptype);
     IOField<label> fate(c.fieldIOobject("fate", IOobject::MUST_READ), valid);
@@ -122,6 +125,7 @@ void Foam::EllipsoidParcel<ParcelType>::readFields(CloudType& c)
         p.pendingTime_ = pendingTime[i];
         p.hNext_ = hNext[i];
         p.contact_ = contact[i];
+        p.x0_ = x0[i];
         p.ptype_ = ptype[i];
         p.fate_ = fate[i];
         p.depositPatch_ = depositPatch[i];
@@ -159,6 +163,7 @@ void Foam::EllipsoidParcel<ParcelType>::writeFields(const CloudType& c)
     );
     IOField<scalar> hNext(c.fieldIOobject("hNext", IOobject::NO_READ), np);
     IOField<vector> contact(c.fieldIOobject("contact", IOobject::NO_READ), np);
+    IOField<vector> x0(c.fieldIOobject("x0", IOobject::NO_READ), np);
     IOField<label> ptype(c.fieldIOobject("ptype", IOobject::NO_READ), np);
     IOField<label> fate(c.fieldIOobject("fate", IOobject::NO_READ), np);
     IOField<label> depositPatch
@@ -179,6 +184,7 @@ void Foam::EllipsoidParcel<ParcelType>::writeFields(const CloudType& c)
         pendingTime[i] = p.pendingTime_;
         hNext[i] = p.hNext_;
         contact[i] = p.contact_;
+        x0[i] = p.x0_;
         ptype[i] = p.ptype_;
         fate[i] = p.fate_;
         depositPatch[i] = p.depositPatch_;
@@ -196,6 +202,7 @@ void Foam::EllipsoidParcel<ParcelType>::writeFields(const CloudType& c)
     pendingTime.write(valid);
     hNext.write(valid);
     contact.write(valid);
+    x0.write(valid);
     ptype.write(valid);
     fate.write(valid);
     depositPatch.write(valid);
@@ -224,6 +231,7 @@ void Foam::EllipsoidParcel<ParcelType>::writeProperties
     writeProp("axis", axis());
     writeProp("omega", omega_);
     writeProp("contact", contact_);
+    writeProp("x0", x0_);
     writeProp("ptype", ptype_);
     writeProp("fate", fate_);
     writeProp("depositPatch", depositPatch_);
@@ -298,6 +306,7 @@ Foam::Ostream& Foam::operator<<
             << token::SPACE << p.pendingTime_
             << token::SPACE << p.hNext_
             << token::SPACE << p.contact_
+            << token::SPACE << p.x0_
             << token::SPACE << p.ptype_
             << token::SPACE << p.fate_
             << token::SPACE << p.depositPatch_;
