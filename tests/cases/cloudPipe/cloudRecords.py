@@ -28,47 +28,11 @@ import os
 import re
 import sys
 
+sys.path.insert(0, os.path.join(os.environ["IPE_ROOT"], "bin"))
+from foamFields import read_field, tokens  # noqa: E402
+
 CLOUD = "ipeCloud"
 PP = "patchPostProcessing1"
-
-
-def tokens(text):
-    text = re.sub(r"//[^\n]*", " ", text)
-    text = re.sub(r"/\*.*?\*/", " ", text, flags=re.S)
-    text = re.sub(r"FoamFile\s*\{[^}]*\}", " ", text, flags=re.S)
-    return re.sub(r"([(){}])", r" \1 ", text).split()
-
-
-def read_field(path):
-    """An OpenFOAM ASCII list (labelField, scalarField, vectorField, positions
-    "(x y z) celli"): a list of tuples of floats (one tuple per entry)."""
-    t = tokens(open(path).read())
-    i = 0
-    while not re.match(r"^\d+$", t[i]):
-        i += 1
-    n = int(t[i])
-    i += 1
-    out = []
-    if t[i] == "{":  # uniform N{value}
-        j = t.index("}", i)
-        val = tuple(float(x) for x in t[i + 1:j] if x not in "()")
-        return [val] * n
-    assert t[i] == "(", path
-    i += 1
-    while t[i] != ")":
-        if t[i] == "(":
-            j = t.index(")", i)
-            out.append(tuple(float(x) for x in t[i + 1:j]))
-            i = j + 1
-            # positions: "(x y z) celli": skip the cell label
-            if os.path.basename(path) == "positions":
-                i += 1
-        else:
-            out.append((float(t[i]),))
-            i += 1
-    if len(out) != n:
-        raise ValueError("%s: %d entries, header says %d" % (path, len(out), n))
-    return out
 
 
 def patch_names(case):

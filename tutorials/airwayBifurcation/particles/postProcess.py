@@ -18,25 +18,8 @@ import os
 import re
 import sys
 
-
-def foam_list(path):
-    with open(path) as f:
-        text = f.read()
-    body = text.split("// * * *", 1)[-1] if "FoamFile" in text else text
-    body = body.split("// ***", 1)[0]
-    m = re.search(r"(\d+)\s*(\(|\{)", body)
-    if not m:
-        return []
-    n = int(m.group(1))
-    if m.group(2) == "{":
-        v = body[m.end():body.index("}", m.end())].strip()
-        vals = [float(x) for x in v.strip("()").split()]
-        return [tuple(vals) if len(vals) > 1 else vals[0]] * n
-    inner = body[m.end():body.rindex(")")]
-    vecs = re.findall(r"\(([^()]*)\)", inner)
-    if vecs:
-        return [tuple(float(x) for x in v.split()) for v in vecs][:n]
-    return [float(x) for x in inner.split()][:n]
+sys.path.insert(0, os.path.join(os.environ["IPE_ROOT"], "bin"))
+from foamFields import read_field, read_scalars  # noqa: E402
 
 
 def correlations(stk, theta, re_number):
@@ -63,9 +46,9 @@ def main():
     times = sorted((t for t in os.listdir(run) if re.fullmatch(r"[0-9.eE+-]+", t)
                     and os.path.isdir(os.path.join(run, t, "lagrangian", "ipeCloud"))), key=float)
     last = os.path.join(run, times[-1], "lagrangian", "ipeCloud")
-    ptype = [int(v) for v in foam_list(os.path.join(last, "ptype"))]
-    fate = [int(v) for v in foam_list(os.path.join(last, "fate"))]
-    contact = foam_list(os.path.join(last, "contact"))
+    ptype = [int(v) for v in read_scalars(os.path.join(last, "ptype"))]
+    fate = [int(v) for v in read_scalars(os.path.join(last, "fate"))]
+    contact = read_field(os.path.join(last, "contact"))
     # injected per type: the cloud's own count (uniform/.../ipeCloudOutputProperties)
     props = os.path.join(run, times[-1], "uniform", "lagrangian", "ipeCloud",
                          "ipeCloudOutputProperties")

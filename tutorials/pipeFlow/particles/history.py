@@ -17,6 +17,9 @@ import re
 import subprocess
 import sys
 
+sys.path.insert(0, os.path.join(os.environ["IPE_ROOT"], "bin"))
+from foamFields import read_field, read_scalars  # noqa: E402
+
 LENGTH = 0.021          # periodic segment (system/pipeDict L)
 DEQ = 2.41014226e-6     # fibre d_eq [m]
 X0 = 0.001              # release point x1 (constant/ipeCloudPositions)
@@ -58,34 +61,6 @@ def scene(props, name, t_end, dt_out, v0, out_csv):
     return rows, (wall[0][0], wall[0][1]) if wall else (float("nan"), float("nan"))
 
 
-def foam_list(path):
-    """Values of an ASCII lagrangian IOField: list of floats or of tuples."""
-    with open(path) as f:
-        text = f.read()
-    body = text.split("// * * *", 1)[-1] if "FoamFile" in text else text
-    body = body.split("// ***", 1)[0]
-    m = re.search(r"(\d+)\s*(\(|\{)", body)
-    if not m:
-        return []
-    n = int(m.group(1))
-    if m.group(2) == "{":    # uniform list: N{value}
-        v = body[m.end():body.index("}", m.end())].strip()
-        vals = [float(x) for x in v.strip("()").split()]
-        return [tuple(vals) if len(vals) > 1 else vals[0]] * n
-    inner = body[m.end():body.rindex(")")]
-    vecs = re.findall(r"\(([^()]*)\)", inner)
-    if vecs:
-        return [tuple(float(x) for x in v.split()) for v in vecs][:n]
-    return [float(x) for x in inner.split()][:n]
-
-
-def positions(path):
-    """positions file: '(x y z) celli' per line."""
-    with open(path) as f:
-        return [tuple(float(x) for x in v.split())
-                for v in re.findall(r"\(([-+0-9.eE ]+)\)\s+-?\d+", f.read())]
-
-
 def main():
     run, out = sys.argv[1], sys.argv[2]
     os.makedirs(out, exist_ok=True)
@@ -100,11 +75,11 @@ def main():
     series = {}
     for t in times:
         d = os.path.join(run, t, "lagrangian", "ipeCloud")
-        ptype = [int(v) for v in foam_list(os.path.join(d, "ptype"))]
-        age = foam_list(os.path.join(d, "age"))
-        axis = foam_list(os.path.join(d, "axis"))
-        fate = [int(v) for v in foam_list(os.path.join(d, "fate"))]
-        pos = positions(os.path.join(d, "positions"))
+        ptype = [int(v) for v in read_scalars(os.path.join(d, "ptype"))]
+        age = read_scalars(os.path.join(d, "age"))
+        axis = read_field(os.path.join(d, "axis"))
+        fate = [int(v) for v in read_scalars(os.path.join(d, "fate"))]
+        pos = read_field(os.path.join(d, "positions"))
         for k, p in enumerate(ptype):
             series.setdefault(p, []).append((float(t), pos[k], axis[k], fate[k], age[k]))
     summary = {}
