@@ -2,14 +2,14 @@
 #------------------------------------------------------------------------------
 # The particle stage of airwayBifurcation, sourced by Allrun: fibres and
 # spheres released on the inlet of the frozen flow, deposition efficiencies
-# and maps (CASES.md E). Uses: $mesh (quick|full|...), $nProcs, notTest.
+# and maps (CASES.md E). Uses: $study (quick|full: the release positions of
+# particles/particleDict; default quick), $nProcs, notTest.
 #------------------------------------------------------------------------------
 
 # stage particles: particles/setup.py -> particleRun/, ipeParcelFoam (with a
 # progress line), post-processing into particleRun/results and images/
 stageParticles() {
-    local mode=quick run=particleRun
-    [ "$mesh" = full ] && mode=full
+    local mode="${study:-quick}" run=particleRun
     python3 particles/setup.py . "$run" "$mode" || exit 1
     (
         cd "$run" || exit 1
