@@ -26,7 +26,7 @@ core:
 	$(MAKE) -C $(TOP)/src/core SAN=$(SAN)
 
 
-$(BUILD)/%: %.c problems.h $(CORE)/libipe.a | $(BUILD)
+$(BUILD)/%: %.c problems.h test_helpers.h $(CORE)/libipe.a | $(BUILD)
 	$(CC) $(CSTD) $(COPT) -I$(TOP)/src/core $< $(CORE)/libipe.a -lcmocka -lm -o $@
 
 $(BUILD):

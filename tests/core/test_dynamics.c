@@ -21,23 +21,12 @@
 /* cmocka after the standard headers it needs */
 #include <cmocka.h>
 
+#include "test_helpers.h"
+
 static uint64_t rng_state = 0xD1B54A32D192ED03ull;
 static double urand(void)
 {
-    rng_state ^= rng_state >> 12;
-    rng_state ^= rng_state << 25;
-    rng_state ^= rng_state >> 27;
-    return (double)((rng_state * 2685821657736338717ull) >> 11) * 0x1.0p-52 - 1.0;
-}
-
-static ipe_body make_body(ipe_params p)
-{
-    ipe_body b;
-    char msg[IPE_MSG_LEN];
-    if (ipe_body_init(&b, &p, msg, sizeof msg) < 0) {
-        fail_msg("ipe_body_init: %s", msg);
-    }
-    return b;
+    return test_urand(&rng_state);
 }
 
 /* CASES §C particle with the inclusion moved off the axis: a general 3-D offset. */

@@ -24,22 +24,14 @@
 /* cmocka after the standard headers it needs */
 #include <cmocka.h>
 
+#include "test_helpers.h"
+
 #define DEG (M_PI / 180.0)
 
 /* Eq. 14 for d_eq = 1 um, rho_p = 2560 in air (MODEL §6); the paper prints 7.7426e-05. */
 static double v_t_sphere(double d_eq, double rho_p)
 {
     return d_eq * d_eq * (rho_p - AIR_RHO) * G_ACC / (18.0 * AIR_NU * AIR_RHO);
-}
-
-static ipe_body make_body(ipe_params p)
-{
-    ipe_body b;
-    char msg[IPE_MSG_LEN];
-    const int status = ipe_body_init(&b, &p, msg, sizeof msg);
-    if (status < 0)
-        fail_msg("ipe_body_init: %s", msg);
-    return b;
 }
 
 typedef struct {

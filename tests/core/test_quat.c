@@ -15,14 +15,13 @@
 /* cmocka after the standard headers it needs */
 #include <cmocka.h>
 
+#include "test_helpers.h"
+
 /* Deterministic xorshift64* uniform numbers in [-1, 1). */
 static uint64_t rng_state = 0x9E3779B97F4A7C15ull;
 static double urand(void)
 {
-    rng_state ^= rng_state >> 12;
-    rng_state ^= rng_state << 25;
-    rng_state ^= rng_state >> 27;
-    return (double)((rng_state * 2685821657736338717ull) >> 11) * 0x1.0p-52 - 1.0;
+    return test_urand(&rng_state);
 }
 
 static void random_quat(double q[4])

@@ -23,6 +23,8 @@
 /* cmocka after the standard headers it needs */
 #include <cmocka.h>
 
+#include "test_helpers.h"
+
 #define DEG (M_PI / 180.0)
 
 #define CHECK_CLOSE(a, b, tol)                                                                     \
@@ -31,16 +33,6 @@
         if (!(fabs(a_ - b_) <= t_))                                                                \
             fail_msg("%s = %.12g, expected %.12g within %.3g", #a, a_, b_, t_);                    \
     } while (0)
-
-static ipe_body make_body(ipe_params p)
-{
-    ipe_body b;
-    char msg[IPE_MSG_LEN];
-    const int status = ipe_body_init(&b, &p, msg, sizeof msg);
-    if (status < 0)
-        fail_msg("ipe_body_init: %s", msg);
-    return b;
-}
 
 /* MODEL §4 Gallily-Cohen integrals and §3 K11, written out independently of the library. */
 static void model_alpha_gamma(double l, double *a0, double *g0)

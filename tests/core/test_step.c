@@ -18,16 +18,7 @@
 /* cmocka after the standard headers it needs */
 #include <cmocka.h>
 
-static ipe_body make_body(ipe_params p)
-{
-    ipe_body b;
-    char msg[IPE_MSG_LEN];
-    const int status = ipe_body_init(&b, &p, msg, sizeof msg);
-    if (status < 0) {
-        fail_msg("ipe_body_init: %s", msg);
-    }
-    return b;
-}
+#include "test_helpers.h"
 
 /* n fixed steps of size h; returns the status of the first failure. */
 static int run_fixed(const ipe_step_type *t, const ipe_body *b, ipe_model model, const ipe_fluid *f,
