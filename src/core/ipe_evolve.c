@@ -71,6 +71,13 @@ int ipe_control_check(const ipe_control *c, char *msg, size_t msglen)
     return IPE_SUCCESS;
 }
 
+/* err^(-1/(order+1)), the step-size factor of an estimate of that order: a square root for
+ * etd2 (its estimate is first order), pow only for the others. */
+static double step_factor(double err, int err_order)
+{
+    return err_order == 1 ? 1.0 / sqrt(err) : pow(err, -1.0 / (err_order + 1));
+}
+
 static double norm3(const double a[3])
 {
     return sqrt(ipe_dot3(a, a));
@@ -86,11 +93,14 @@ static double error_norm(const ipe_control *c, const ipe_body *b, const ipe_flui
     for (int i = 0; i < 3; ++i) {
         dx[i] = s1->x[i] - s0->x[i];
     }
-    /* Rotation angle of the step: q1 (x) q0*, angle 2 atan2(|vec|, |scalar|). */
+    /* Rotation angle of the step: q1 (x) q0*, angle 2 atan2(|vec|, |scalar|) = 2 asin(|vec|)
+     * for a unit quaternion; a sub-step turns little, and there 2 asin n = 2 n (1 + n^2/6)
+     * to 1e-9 relative spares the atan2 (only a tolerance scale). */
     const double q0c[4] = {s0->q[0], -s0->q[1], -s0->q[2], -s0->q[3]};
     double dq[4];
     ipe_quat_mul(s1->q, q0c, dq);
-    const double dth = 2.0 * atan2(norm3(dq + 1), fabs(dq[0]));
+    const double n = norm3(dq + 1);
+    const double dth = n < 0.01 ? 2.0 * n * (1.0 + n * n / 6.0) : 2.0 * atan2(n, fabs(dq[0]));
     const double ex = (norm3(e->x) + tau * norm3(e->v)) / (c->atol_x + c->rtol * norm3(dx));
     const double eth = (norm3(e->th) + tau * norm3(e->w)) / (c->atol_th + c->rtol * dth);
     return ex > eth ? ex : eth;
@@ -132,9 +142,8 @@ int ipe_evolve_step(const ipe_control *c, const ipe_body *b, const ipe_fluid *f,
         if (status < 0 && status != IPE_ENONFINITE) {
             return status;
         }
-        const double expo = -1.0 / (t->err_order + 1);
         if (err <= 1.0) {
-            double fac = err > 0.0 ? 0.9 * pow(err, expo) : 5.0;
+            double fac = err > 0.0 ? 0.9 * step_factor(err, t->err_order) : 5.0;
             fac = fac > 5.0 ? 5.0 : fac;
             double next = trial * fac;
             if (clipped && !rejected && next < wanted) {
@@ -149,7 +158,7 @@ int ipe_evolve_step(const ipe_control *c, const ipe_body *b, const ipe_fluid *f,
             ++cnt->rejects;
         }
         rejected = 1;
-        double fac = isfinite(err) ? 0.9 * pow(err, expo) : 0.2;
+        double fac = isfinite(err) ? 0.9 * step_factor(err, t->err_order) : 0.2;
         fac = fac < 0.2 ? 0.2 : fac;
         trial *= fac;
         if (trial < c->h_min) {

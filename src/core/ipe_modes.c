@@ -10,6 +10,22 @@
 #include <math.h>
 #include <string.h>
 
+/* The non-zeros of A, row by row (the order of the dense product's sums). */
+static void sparse6(const double A[36], ipe_sparse6 *sp)
+{
+    sp->n = 0;
+    for (int i = 0; i < 6; ++i) {
+        for (int j = 0; j < 6; ++j) {
+            if (A[6 * i + j] != 0.0) {
+                sp->row[sp->n] = (unsigned char)i;
+                sp->col[sp->n] = (unsigned char)j;
+                sp->val[sp->n] = A[6 * i + j];
+                ++sp->n;
+            }
+        }
+    }
+}
+
 int ipe_modes_init(ipe_modes *md, const double M[36], const double D[6])
 {
     double L[36], C[36], w[6], Q[36];
@@ -80,6 +96,8 @@ int ipe_modes_init(ipe_modes *md, const double M[36], const double D[6])
             out.Si[c * 6 + j] = s;
         }
     }
+    sparse6(out.S, &out.S_nz);
+    sparse6(out.Si, &out.Si_nz);
     *md = out;
     return IPE_SUCCESS;
 }

@@ -16,11 +16,34 @@
 extern "C" {
 #endif
 
+/* The non-zero entries of a 6x6 matrix. Exact zeros are the rule in S and S^-1: a homogeneous
+ * body's modes are its body axes (6 non-zeros of 36), an inclusion on body axis 1 couples
+ * only translation 2 with rotation 3 and 3 with 2 (10). Products with S and S^-1 are the inner
+ * loop of the etd2 step, so they run over the non-zeros only (same sums, same order). */
 typedef struct {
-    double lam[6]; /* rates per unit viscosity, ascending */
-    double S[36];  /* modal matrix, columns are modes (row-major) */
-    double Si[36]; /* its inverse */
+    int n;                          /* number of non-zeros */
+    unsigned char row[36], col[36]; /* their positions */
+    double val[36];
+} ipe_sparse6;
+
+typedef struct {
+    double lam[6];     /* rates per unit viscosity, ascending */
+    double S[36];      /* modal matrix, columns are modes (row-major) */
+    double Si[36];     /* its inverse */
+    ipe_sparse6 S_nz;  /* the non-zeros of S */
+    ipe_sparse6 Si_nz; /* the non-zeros of Si */
 } ipe_modes;
+
+/* y = A x over the non-zeros of A (y may not alias x). */
+static inline void ipe_sparse6_mv(const ipe_sparse6 *A, const double x[6], double y[6])
+{
+    for (int i = 0; i < 6; ++i) {
+        y[i] = 0.0;
+    }
+    for (int k = 0; k < A->n; ++k) {
+        y[A->row[k]] += A->val[k] * x[A->col[k]];
+    }
+}
 
 /* Diagonalises M^-1 diag(D). Returns IPE_SUCCESS, or IPE_EINVAL if M is not SPD or a D_i
  * is not positive, IPE_ENOCONV if the eigen-solver fails. */

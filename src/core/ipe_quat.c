@@ -61,10 +61,15 @@ void ipe_quat_exp(const double theta[3], double q[4])
 {
     const double t2 = theta[0] * theta[0] + theta[1] * theta[1] + theta[2] * theta[2];
     double c, sinc; /* cos(t/2) and sin(t/2)/t */
-    if (t2 < 1e-6) {
-        /* Taylor to t^4: the next terms are below t^6/46080 < 3e-23. */
-        c = 1.0 - t2 / 8.0 * (1.0 - t2 / 48.0);
-        sinc = 0.5 * (1.0 - t2 / 24.0 * (1.0 - t2 / 80.0));
+    if (t2 < 1e-2) {
+        /* Series in u = (t/2)^2 <= 0.0025 to u^4 (the next terms are below 3e-20): a
+         * sub-step turns far less than 0.1 rad, so sin and cos are rarely needed. */
+        const double u = 0.25 * t2;
+        c = 1.0 -
+            0.5 * u * (1.0 - u * (1.0 / 12) * (1.0 - u * (1.0 / 30) * (1.0 - u * (1.0 / 56))));
+        sinc = 0.5 *
+               (1.0 - u * (1.0 / 6) *
+                          (1.0 - u * (1.0 / 20) * (1.0 - u * (1.0 / 42) * (1.0 - u * (1.0 / 72)))));
     } else {
         const double t = sqrt(t2);
         c = cos(0.5 * t);

@@ -27,38 +27,49 @@
 #include <math.h>
 #include <string.h>
 
-/* phi1(z) = (e^z - 1)/z, phi2 = (phi1 - 1)/z, phi3 = (phi2 - 1/2)/z, and e^z. The recurrences
- * cancel for small |z|: there the Taylor series phi_k = sum_j z^j/(j+k)! is used. */
+/* phi1(z) = (e^z - 1)/z, phi2 = (phi1 - 1)/z, phi3 = (phi2 - 1/2)/z, and e^z, for z <= 0.
+ * Those recurrences cancel for small |z|: there phi3 = sum_j z^j/(j+3)! is summed (Horner,
+ * constant coefficients: no division) and the others follow upwards, phi2 = 1/2 + z phi3,
+ * phi1 = 1 + z phi2, e = 1 + z phi1, which for |z| < 1 loses nothing. This is the hot spot
+ * of a cloud step (six modes per trial step): one expm1 or one 17-term polynomial per mode. */
 static void phi123(double z, double *e, double *p1, double *p2, double *p3)
 {
     if (fabs(z) < 1.0) {
-        /* Horner from the 18th term down: the remainder is below 1/18! ~ 2e-16 relative. */
-        double s1 = 0.0, s2 = 0.0, s3 = 0.0;
-        for (int j = 16; j >= 0; --j) {
-            s1 = s1 * z / (j + 2) + 1.0; /* 1 + z/2 (1 + z/3 (...)) = phi1 */
-            s2 = s2 * z / (j + 3) + 1.0;
-            s3 = s3 * z / (j + 4) + 1.0;
+        /* 1/(j+3)!, j = 0..16: the remainder is below 1/20! ~ 4e-19, 3e-18 relative. */
+        static const double c[17] = {
+            1.0 / 6,
+            1.0 / 24,
+            1.0 / 120,
+            1.0 / 720,
+            1.0 / 5040,
+            1.0 / 40320,
+            1.0 / 362880,
+            1.0 / 3628800,
+            1.0 / 39916800,
+            1.0 / 479001600,
+            1.0 / 6227020800,
+            1.0 / 87178291200,
+            1.0 / 1307674368000,
+            1.0 / 20922789888000,
+            1.0 / 355687428096000,
+            1.0 / 6402373705728000,
+            1.0 / 121645100408832000,
+        };
+        double s3 = c[16];
+        for (int j = 15; j >= 0; --j) {
+            s3 = s3 * z + c[j];
         }
-        *p1 = s1;
-        *p2 = s2 / 2.0;
-        *p3 = s3 / 6.0;
-        *e = 1.0 + z * s1;
+        *p3 = s3;
+        *p2 = 0.5 + z * s3;
+        *p1 = 1.0 + z * *p2;
+        *e = 1.0 + z * *p1;
     } else {
-        *e = exp(z);
-        *p1 = expm1(z) / z;
+        /* e = 1 + expm1: absolute error below 1.2e-16, all the e z0 term needs */
+        const double em1 = expm1(z);
+        *e = 1.0 + em1;
+        *p1 = em1 / z;
         *p2 = (*p1 - 1.0) / z;
         *p3 = (*p2 - 0.5) / z;
-    }
-}
-
-static void mv6(const double A[36], const double x[6], double y[6])
-{
-    for (int i = 0; i < 6; ++i) {
-        double s = 0.0;
-        for (int j = 0; j < 6; ++j) {
-            s += A[6 * i + j] * x[j];
-        }
-        y[i] = s;
     }
 }
 
@@ -74,7 +85,7 @@ static int forcing(const ipe_body *b, ipe_model model, const ipe_fluid *f, const
     }
     ipe_mv3(R0, dv, acc_b);
     ipe_mv3(R0, dw, acc_b + 3);
-    mv6(md->Si, acc_b, n);
+    ipe_sparse6_mv(&md->Si_nz, acc_b, n);
     for (int i = 0; i < 6; ++i) {
         n[i] += r[i] * z[i];
     }
@@ -86,8 +97,8 @@ static void assemble(const ipe_state *in, const ipe_modes *md, const double R0[9
                      const double P[6], const double z[6], ipe_state *s)
 {
     double d_b[6], V_b[6], d[3], th[3];
-    mv6(md->S, P, d_b);
-    mv6(md->S, z, V_b);
+    ipe_sparse6_mv(&md->S_nz, P, d_b);
+    ipe_sparse6_mv(&md->S_nz, z, V_b);
     ipe_mtv3(R0, d_b, d);
     ipe_mtv3(R0, d_b + 3, th);
     for (int i = 0; i < 3; ++i) {
@@ -108,7 +119,7 @@ static int etd2_apply(const ipe_body *b, ipe_model model, const ipe_fluid *f, do
     ipe_quat_to_matrix(in->q, R0);
     ipe_mv3(R0, in->v, V0_b);
     ipe_mv3(R0, in->w, V0_b + 3);
-    mv6(md->Si, V0_b, z0);
+    ipe_sparse6_mv(&md->Si_nz, V0_b, z0);
     for (int i = 0; i < 6; ++i) {
         r[i] = f->mu * md->lam[i];
         phi123(-r[i] * h, E + i, p1 + i, p2 + i, p3 + i);
@@ -148,10 +159,10 @@ static int etd2_apply(const ipe_body *b, ipe_model model, const ipe_fluid *f, do
             ez[i] = h * p2[i] * dn[i];
             eP[i] = h * h * p3[i] * dn[i];
         }
-        mv6(md->S, eP, e_b);
+        ipe_sparse6_mv(&md->S_nz, eP, e_b);
         ipe_mtv3(R0, e_b, err->x);
         ipe_mtv3(R0, e_b + 3, err->th);
-        mv6(md->S, ez, e_b);
+        ipe_sparse6_mv(&md->S_nz, ez, e_b);
         ipe_mtv3(R0, e_b, err->v);
         ipe_mtv3(R0, e_b + 3, err->w);
     }

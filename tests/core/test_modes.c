@@ -150,6 +150,62 @@ static void test_modes_sphere_rates(void **state)
     }
 }
 
+/* The non-zero lists hold exactly the non-zeros of S and Si, and their products equal the
+ * dense ones: for the sphere (6 non-zeros), an offset on body axis 1 with principal inertia
+ * (10) and the general coupled matrix (36). */
+static void check_sparse(const ipe_sparse6 *sp, const double A[36], int n_expected)
+{
+    assert_int_equal(sp->n, n_expected);
+    double B[36] = {0.0};
+    for (int k = 0; k < sp->n; ++k) {
+        assert_true(sp->val[k] != 0.0);
+        B[6 * sp->row[k] + sp->col[k]] = sp->val[k];
+    }
+    for (int i = 0; i < 36; ++i) {
+        assert_true(B[i] == A[i]);
+    }
+    const double x[6] = {0.3, -1.2, 2.5, 1e-3, -4.0, 0.7};
+    double y[6];
+    ipe_sparse6_mv(sp, x, y);
+    for (int i = 0; i < 6; ++i) {
+        double s = 0.0, sa = 0.0;
+        for (int j = 0; j < 6; ++j) {
+            s += A[6 * i + j] * x[j];
+            sa += fabs(A[6 * i + j] * x[j]);
+        }
+        assert_true(fabs(y[i] - s) <= 1e-15 * sa);
+    }
+}
+
+static void test_modes_sparse(void **state)
+{
+    (void)state;
+    const double D[6] = {3.0, 5.0, 5.0, 0.7, 1.9, 1.9};
+    double M[36] = {0.0};
+    const double m = 2.0, J[3] = {0.2, 0.9, 0.9};
+    for (int i = 0; i < 3; ++i) {
+        M[7 * i] = m;
+        M[7 * (i + 3)] = J[i];
+    }
+    ipe_modes md;
+    assert_int_equal(ipe_modes_init(&md, M, D), IPE_SUCCESS);
+    check_sparse(&md.S_nz, md.S, 6);
+    check_sparse(&md.Si_nz, md.Si, 6);
+    /* offset r = (0.3, 0, 0): M couples v2 with w3 and v3 with w2 (Eq. 29-31) */
+    const double r1 = 0.3;
+    M[6 * 1 + 5] = M[6 * 5 + 1] = m * r1;
+    M[6 * 2 + 4] = M[6 * 4 + 2] = -m * r1;
+    M[7 * 4] += m * r1 * r1;
+    M[7 * 5] += m * r1 * r1;
+    assert_int_equal(ipe_modes_init(&md, M, D), IPE_SUCCESS);
+    check_sparse(&md.S_nz, md.S, 10);
+    check_sparse(&md.Si_nz, md.Si, 10);
+    coupled_mass_matrix(M);
+    assert_int_equal(ipe_modes_init(&md, M, D), IPE_SUCCESS);
+    check_sparse(&md.S_nz, md.S, 36);
+    check_sparse(&md.Si_nz, md.Si, 36);
+}
+
 /* Bad input: a non-positive drag coefficient or a non-SPD mass matrix. */
 static void test_modes_reject_bad_input(void **state)
 {
@@ -172,6 +228,7 @@ int main(void)
         cmocka_unit_test(test_sym_eig),
         cmocka_unit_test(test_modes_diagonalise_drag_system),
         cmocka_unit_test(test_modes_sphere_rates),
+        cmocka_unit_test(test_modes_sparse),
         cmocka_unit_test(test_modes_reject_bad_input),
     };
     return cmocka_run_group_tests_name("modes", tests, NULL, NULL);

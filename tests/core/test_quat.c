@@ -137,8 +137,9 @@ static void test_conv_R_vs_sandwich_product(void **state)
 static void test_exp_log_roundtrip(void **state)
 {
     (void)state;
-    const double scales[5] = {1e-12, 1e-6, 1e-3, 1.0, 3.1};
-    for (int k = 0; k < 5; ++k) {
+    /* both sides of the series' range |theta| < 0.1 of ipe_quat_exp */
+    const double scales[8] = {1e-12, 1e-6, 1e-3, 0.05, 0.0999, 0.1001, 1.0, 3.1};
+    for (int k = 0; k < 8; ++k) {
         for (int n = 0; n < 200; ++n) {
             double th[3] = {urand(), urand(), urand()};
             const double s = scales[k] / sqrt(ipe_dot3(th, th));

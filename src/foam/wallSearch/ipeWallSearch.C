@@ -16,8 +16,8 @@ Foam::ipeWallSearch::ipeWallSearch(const polyMesh& mesh, const scalar reach)
 :
     walls_(),
     search_(),
-    nearWall_(mesh.nCells()),
-    reach_(reach)
+    centres_(mesh.cellCentres()),
+    centreDist_(mesh.nCells(), GREAT)
 {
     // Local wall faces as fan triangles from their first point (the face
     // point order is kept by decomposePar, so the triangles are the same in
@@ -82,7 +82,7 @@ Foam::ipeWallSearch::ipeWallSearch(const polyMesh& mesh, const scalar reach)
 
     // A particle at x in cell c with centre cc can touch a wall only if
     // dist(cc, wall) <= reach + |x - cc| <= reach + (cell radius)
-    const pointField& cc = mesh.cellCentres();
+    const pointField& cc = centres_;
     const pointField& pts = mesh.points();
     forAll(cc, celli)
     {
@@ -91,12 +91,12 @@ Foam::ipeWallSearch::ipeWallSearch(const polyMesh& mesh, const scalar reach)
         {
             r = max(r, mag(pts[pointi] - cc[celli]));
         }
-        const scalar dMax = reach_ + r;
+        const scalar dMax = reach + r;
         const pointIndexHit hit =
             search_().tree().findNearest(cc[celli], sqr(dMax));
         if (hit.hit())
         {
-            nearWall_.set(celli);
+            centreDist_[celli] = mag(hit.hitPoint() - cc[celli]);
         }
     }
 }

@@ -15,9 +15,10 @@ Description
 
     Every processor holds the triangulated faces of *all* wall patches (they
     are gathered once), so the nearest wall point - and with it every
-    interception - is the same however the mesh is decomposed. Cells that
-    no particle in them can reach a wall from are flagged once, so the
-    search runs only in the near-wall layer.
+    interception - is the same however the mesh is decomposed. The distance
+    from every near-wall cell centre to the walls is kept, so that a cheap
+    bound, dist(x, wall) >= dist(centre, wall) - |x - centre|, spares the
+    search wherever no particle can touch a wall.
 
 SourceFiles
     ipeWallSearch.C
@@ -30,7 +31,6 @@ SourceFiles
 #include "polyMesh.H"
 #include "triSurface.H"
 #include "triSurfaceSearch.H"
-#include "PackedBoolList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -51,11 +51,12 @@ class ipeWallSearch
         //- Octree search on walls_
         autoPtr<triSurfaceSearch> search_;
 
-        //- Cells from which a particle of reach <= reach_ may touch a wall
-        PackedBoolList nearWall_;
+        //- The cell centres
+        const pointField& centres_;
 
-        //- The reach the cell flags were built for [m]
-        scalar reach_;
+        //- Distance from each cell centre to the walls where it is at most
+        //  reach + cell radius, GREAT elsewhere [m]
+        scalarField centreDist_;
 
 
 public:
@@ -69,10 +70,18 @@ public:
 
     // Member Functions
 
-        //- Can a particle in this cell touch a wall?
-        bool nearWall(const label celli) const
+        //- Can a particle of the given reach (<= the constructor's) at x in
+        //  cell celli touch a wall? False only if it certainly cannot.
+        bool mayTouch
+        (
+            const label celli,
+            const point& x,
+            const scalar reach
+        ) const
         {
-            return nearWall_.test(celli);
+            return
+                centreDist_[celli] < GREAT
+             && centreDist_[celli] - mag(x - centres_[celli]) <= reach;
         }
 
         //- Number of wall triangles (over all processors)

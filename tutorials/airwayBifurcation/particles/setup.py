@@ -2,11 +2,13 @@
 """Sets up the particle run of the airwayBifurcation tutorial from
 particles/particleDict on the converged flow (standard library only).
 
-Usage: setup.py CASE RUN MODE
+Usage: setup.py CASE RUN MODE [PARTICLEDICT]
     CASE  the flow case (mesh in constant/polyMesh, converged U in the latest
           time, system/flowDict, log.checkMesh)
     RUN   the particle case to create (its contents are replaced)
     MODE  quick | full (the number of release positions)
+    PARTICLEDICT  the study's dictionary (default: particles/particleDict;
+          bench/cloud passes its variants)
 
 Writes RUN/{0/U, constant/{polyMesh, g, transportProperties,
 ipeCloudProperties, ipeCloudPositions}, system/{controlDict, fvSchemes,
@@ -39,12 +41,16 @@ def tag(name):
 
 
 def numbers(text):
-    return [float(x) for x in text.strip("()").split()]
+    """A list "(a b c)", "N(a b c)" or empty (foamDictionary shows "()" as "( () )")."""
+    text = re.sub(r"^\s*\d+\s*(?=\()", "", text)
+    return [float(x) for x in text.replace("(", " ").replace(")", " ").split()]
 
 
 def main():
+    if len(sys.argv) not in (4, 5):
+        sys.exit(__doc__)
     case, run, mode = sys.argv[1:4]
-    pdict = os.path.join(HERE, "particleDict")
+    pdict = sys.argv[4] if len(sys.argv) == 5 else os.path.join(HERE, "particleDict")
     flow = os.path.join(case, "system", "flowDict")
     geom = os.path.join(case, "system", "geometryDict")
     stks = numbers(entry(pdict, "Stk"))

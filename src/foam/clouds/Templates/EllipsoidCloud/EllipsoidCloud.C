@@ -54,8 +54,7 @@ void Foam::EllipsoidCloud<CloudType>::readSettings()
         FatalIOErrorInFunction(typesDict)
             << "No particle types in " << typesDict.name() << exit(FatalIOError);
     }
-    autoModel_ =
-        boolList(types_.size(), integ.getOrDefault<word>("model", "") == "auto");
+    autoModel_ = integ.getOrDefault<word>("model", "") == "auto";
 
     autoTolerance_ = ipeDict_.getOrDefault<scalar>("autoModelTolerance", 0.01);
     releaseEveryType_ = ipeDict_.getOrDefault<bool>("releaseEveryType", true);
@@ -118,7 +117,7 @@ void Foam::EllipsoidCloud<CloudType>::readSettings()
             << " m, rho_p " << b.rho_p << " kg/m3, |rC| "
             << Foam::sqrt(sqr(b.rC_b[0]) + sqr(b.rC_b[1]) + sqr(b.rC_b[2]))
             << " m, model "
-            << (autoModel_[0] ? "auto" : ipe_model_name(t.control().model))
+            << (autoModel_ ? "auto" : ipe_model_name(t.control().model))
             << ", method "
             << (t.control().step ? t.control().step->name : "dopri5")
             << ", rtol " << t.control().rtol << nl;
@@ -187,7 +186,7 @@ void Foam::EllipsoidCloud<CloudType>::updateGradU()
 template<class CloudType>
 void Foam::EllipsoidCloud<CloudType>::selectModels()
 {
-    if (!autoModel_[0])
+    if (!autoModel_)
     {
         return;
     }
@@ -336,7 +335,7 @@ Foam::EllipsoidCloud<CloudType>::EllipsoidCloud
     CloudType(cloudName, rho, U, mu, g, false),
     ipeDict_(this->particleProperties().subDict("ipe")),
     types_(),
-    autoModel_(),
+    autoModel_(false),
     autoTolerance_(0.01),
     releaseEveryType_(true),
     randomOrientation_(true),

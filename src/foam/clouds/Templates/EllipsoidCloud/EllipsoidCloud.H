@@ -141,8 +141,8 @@ private:
         //- Particle types
         PtrList<ipeParticleType> types_;
 
-        //- Types whose model is chosen automatically
-        boolList autoModel_;
+        //- The models are chosen per type (integration { model auto; })
+        bool autoModel_;
 
         //- Bound on the inertia-free model's error for model auto
         scalar autoTolerance_;

@@ -27,7 +27,10 @@ Foam::EllipsoidParcel<ParcelType>::EllipsoidParcel(const EllipsoidParcel<ParcelT
     x0_(p.x0_),
     ptype_(p.ptype_),
     fate_(p.fate_),
-    depositPatch_(p.depositPatch_)
+    depositPatch_(p.depositPatch_),
+    wallRef_(p.wallRef_),
+    wallFree_(p.wallFree_),
+    wallCheck_(p.wallCheck_)
 {}
 
 
@@ -48,7 +51,10 @@ Foam::EllipsoidParcel<ParcelType>::EllipsoidParcel
     x0_(p.x0_),
     ptype_(p.ptype_),
     fate_(p.fate_),
-    depositPatch_(p.depositPatch_)
+    depositPatch_(p.depositPatch_),
+    wallRef_(p.wallRef_),
+    wallFree_(p.wallFree_),
+    wallCheck_(p.wallCheck_)
 {}
 
 
@@ -115,6 +121,82 @@ void Foam::EllipsoidParcel<ParcelType>::deposit
 }
 
 
+template<class ParcelType>
+template<class TrackCloudType>
+void Foam::EllipsoidParcel<ParcelType>::endSubStep
+(
+    TrackCloudType& cloud,
+    trackingData& td,
+    const ipeParticleType& ptype
+)
+{
+    if (!wallCheck_ || pendingTime_ > 0 || !td.keepParticle || td.switchProcessor)
+    {
+        return; // no sub-step ends here, or it ends on another processor
+    }
+    wallCheck_ = 0;
+    if (cloud.interception() && this->active())
+    {
+        intercept(cloud, td, ptype, cloud.cellLengthScale()[this->cell()]);
+    }
+}
+
+
+template<class ParcelType>
+template<class TrackCloudType>
+void Foam::EllipsoidParcel<ParcelType>::intercept
+(
+    TrackCloudType& cloud,
+    trackingData& td,
+    const ipeParticleType& ptype,
+    const scalar margin
+)
+{
+    const point G(this->position());
+    const scalar a1 = ptype.body().a[0];
+    if
+    (
+        !cloud.wallSearch().mayTouch(this->cell(), G, a1)
+     || (wallFree_ >= 0 && mag(G - wallRef_) < wallFree_)
+    )
+    {
+        return; // no wall within reach: the cell's or the parcel's bound
+    }
+
+    // The nearest wall point within a1 + margin: beyond a1 it only bounds
+    // the distance, so that the next sub-steps may skip the search
+    point pw;
+    label patchi = -1;
+    wallRef_ = G;
+    if (!cloud.wallSearch().nearest(G, a1 + margin, pw, patchi))
+    {
+        wallFree_ = margin;
+        return;
+    }
+    const vector d(pw - G);
+    const scalar dist = mag(d);
+    wallFree_ = max(dist - a1, scalar(0));
+    if (dist > a1)
+    {
+        return;
+    }
+    double c[3] = {0, 0, 0};
+    const scalar reach =
+        dist > VSMALL
+      ? ipe_body_support(&ptype.body(), q_.cdata(), (d/dist).cdata(), c)
+      : 0;
+    if (dist <= reach)
+    {
+        // The touch is found at the end of the sub-step, when the tip may
+        // already reach past the wall by up to a step's displacement: record
+        // the tip projected onto the tangent plane at the nearest wall point
+        const vector n(d/dist);
+        const point tip(G + vector(c[0], c[1], c[2]));
+        deposit(cloud, td, patchi, tip + ((pw - tip) & n)*n, fInterception);
+    }
+}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 template<class ParcelType>
@@ -143,6 +225,10 @@ bool Foam::EllipsoidParcel<ParcelType>::move
     const scalarField& cellLengthScale = cloud.cellLengthScale();
     const scalar maxCo = cloud.solution().maxCo();
 
+    // A sub-step whose displacement ended on a processor face: its
+    // interception check, here as in serial
+    endSubStep(cloud, td, ptype);
+
     while (td.keepParticle && !td.switchProcessor && p.stepFraction() < 1)
     {
         if (!p.active())
@@ -154,6 +240,7 @@ bool Foam::EllipsoidParcel<ParcelType>::move
         {
             // A sub-step interrupted by a processor boundary: finish it
             trackPending(cloud, td, trackTime);
+            endSubStep(cloud, td, ptype);
             continue;
         }
         const scalar tLeft = (1 - p.stepFraction())*trackTime;
@@ -258,39 +345,9 @@ bool Foam::EllipsoidParcel<ParcelType>::move
         }
         pending_ = vector(s.x[0], s.x[1], s.x[2]) - x;
         pendingTime_ = taken;
+        wallCheck_ = 1;
         trackPending(cloud, td, trackTime);
-
-        // Interception: the surface touches the nearest wall
-        if
-        (
-            cloud.interception() && td.keepParticle && !td.switchProcessor
-         && p.active() && cloud.wallSearch().nearWall(p.cell())
-        )
-        {
-            const point G(p.position());
-            point pw;
-            label patchi = -1;
-            if (cloud.wallSearch().nearest(G, ptype.body().a[0], pw, patchi))
-            {
-                const vector d(pw - G);
-                const scalar dist = mag(d);
-                double c[3] = {0, 0, 0};
-                const scalar reach =
-                    dist > VSMALL
-                  ? ipe_body_support(&ptype.body(), q_.cdata(), (d/dist).cdata(), c)
-                  : 0;
-                if (dist <= reach)
-                {
-                    // The touch is found at the end of the sub-step, when
-                    // the tip may already reach past the wall by up to a
-                    // step's displacement: record the tip projected onto
-                    // the tangent plane at the nearest wall point
-                    const vector n(d/dist);
-                    const point tip(G + vector(c[0], c[1], c[2]));
-                    deposit(cloud, td, patchi, tip + ((pw - tip) & n)*n, fInterception);
-                }
-            }
-        }
+        endSubStep(cloud, td, ptype);
     }
 
     return td.keepParticle;

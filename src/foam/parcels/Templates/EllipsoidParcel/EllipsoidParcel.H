@@ -48,6 +48,8 @@ SourceFiles
 namespace Foam
 {
 
+class ipeParticleType;
+
 template<class ParcelType>
 class EllipsoidParcel;
 
@@ -139,6 +141,19 @@ protected:
         //- Patch of deposition (-1 while in flight)
         label depositPatch_;
 
+        // Transient (transferred between processors, not written: between
+        // flow steps they are a cache or zero)
+
+        //- Interception search cache: no wall lies within a1 + wallFree_ of
+        //  wallRef_, so the surface cannot touch one while the centre stays
+        //  within wallFree_ of wallRef_ (wallFree_ < 0: unknown, search)
+        vector wallRef_;
+        scalar wallFree_;
+
+        //- 1 while the interception check of the current sub-step is due
+        //  (its end may be reached on another processor)
+        label wallCheck_;
+
 
     // Protected Member Functions
 
@@ -164,6 +179,28 @@ protected:
             const label patchi,
             const vector& contact,
             const fateType how
+        );
+
+        //- The end of a sub-step (its displacement tracked, on whichever
+        //  processor): the interception check, once
+        template<class TrackCloudType>
+        void endSubStep
+        (
+            TrackCloudType& cloud,
+            trackingData& td,
+            const ipeParticleType& ptype
+        );
+
+        //- Interception at the end of a sub-step: deposit if the surface
+        //  touches the nearest wall. margin [m]: how far beyond the largest
+        //  semi-axis the search bounds the wall distance for the next ones
+        template<class TrackCloudType>
+        void intercept
+        (
+            TrackCloudType& cloud,
+            trackingData& td,
+            const ipeParticleType& ptype,
+            const scalar margin
         );
 
 

@@ -28,7 +28,10 @@ inline Foam::EllipsoidParcel<ParcelType>::EllipsoidParcel
     x0_(position),
     ptype_(0),
     fate_(fNew),
-    depositPatch_(-1)
+    depositPatch_(-1),
+    wallRef_(Zero),
+    wallFree_(-1),
+    wallCheck_(0)
 {
     q_[0] = 1;
 }

@@ -45,7 +45,10 @@ Foam::EllipsoidParcel<ParcelType>::EllipsoidParcel
     x0_(Zero),
     ptype_(0),
     fate_(fNew),
-    depositPatch_(-1)
+    depositPatch_(-1),
+    wallRef_(Zero),
+    wallFree_(-1),
+    wallCheck_(0)
 {
     q_[0] = 1;
     if (readFields)

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""cloudRecords.py: read an ipe cloud's log, lagrangian fields and patch records
-(tests/cases/cloudPipe check). Standard library only.
+"""cloudRecords.py: read an ipe cloud's log, lagrangian fields and patch records (the
+tests' checks and bench/cloud). Standard library only.
 
   cloudRecords.py accounting LOG NINJECTED [NBLOCKS]
       checks the accounting block of EVERY time step of LOG (NBLOCKS blocks,

@@ -1,0 +1,412 @@
+#!/usr/bin/env python3
+"""Whole-cloud cost and accuracy on the airwayBifurcation flow (bench/cloud/run).
+
+Usage: bench.py WORK OUT STAGES POSITIONS NPMAX
+    WORK       working directory (the flow case WORK/flow is made once and reused)
+    OUT        directory of the results
+    STAGES     comma-separated: cost, scaling, accuracy
+    POSITIONS  release positions per particle type (ipeSeedPatch on the inlet)
+    NPMAX      the largest rank count of the scaling stage (oversubscribed above
+               the machine's cores: equivalence only, not speed)
+
+Stages (every number from this run, on this machine):
+  cost      OpenFOAM's kinematicCloud (spheres, sphereDrag + gravity, stick
+            walls, icoUncoupledKinematicParcelFoam) next to ipe spheres,
+            homogeneous fibres and fibres with an inclusion: the same frozen
+            field, release positions, sizes (9 Stokes numbers) and time step.
+            Wall time, CPU time, parcel-steps (parcels in flight summed over
+            the flow steps), cost per parcel-step, ratio to kinematicCloud.
+  scaling   the tutorial's quick study (36 types) serial and on 2..NPMAX ranks
+            with several decompositions: speed-up, efficiency, and the sorted
+            deposition and escape records against the serial run.
+  accuracy  the same study at integrator tolerances 1e-1 .. 1e-3, the
+            decoupled and inertia-free models and model auto, against a
+            tight-tolerance reference (rtol 1e-4): the largest error over the
+            types of the deposition efficiency and of the mean deposition
+            position (by the tube diameter D), against CPU time.
+Writes OUT/{cost,scaling,accuracy}.csv, machine.txt and prints the
+tables (the README's performance section shows them).
+"""
+import csv
+import math
+import os
+import re
+import resource
+import shutil
+import subprocess
+import sys
+import time
+
+ROOT = os.environ["IPE_ROOT"]
+sys.path.insert(0, os.path.join(ROOT, "bin"))
+from foamFields import read_field  # noqa: E402
+
+TUTORIAL = os.path.join(ROOT, "tutorials", "airwayBifurcation")
+SETUP = os.path.join(TUTORIAL, "particles", "setup.py")
+RECORDS = os.path.join(ROOT, "bin", "cloudRecords.py")
+HERE = os.path.dirname(os.path.abspath(__file__))
+REPEATS = 3  # runs per cloud in the cost stage; the fastest counts
+
+
+def fail(msg):
+    sys.exit("bench/cloud: " + msg)
+
+
+def run(cmd, cwd, log):
+    """Runs cmd in cwd with output to cwd/log: (wall s, CPU s of the children)."""
+    r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    t0 = time.perf_counter()
+    with open(os.path.join(cwd, log), "w") as out:
+        rc = subprocess.call(cmd, cwd=cwd, stdout=out, stderr=subprocess.STDOUT,
+                             stdin=subprocess.DEVNULL)
+    wall = time.perf_counter() - t0
+    r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    if rc != 0:
+        fail("%s failed in %s (see %s)" % (" ".join(cmd), cwd, os.path.join(cwd, log)))
+    return wall, (r1.ru_utime - r0.ru_utime) + (r1.ru_stime - r0.ru_stime)
+
+
+def flow_case(work):
+    """The converged quick-mesh flow of the tutorial, made once."""
+    flow = os.path.join(work, "flow")
+    done = os.path.join(flow, "log.simpleFoam")
+    if os.path.isfile(done) and "\nEnd" in open(done).read():
+        return flow
+    if os.path.isdir(flow):
+        shutil.rmtree(flow)
+    # the tutorial's own files only, not the products of a run of it
+    files = subprocess.run(["git", "-C", TUTORIAL, "ls-files", "."], capture_output=True,
+                           text=True, check=True).stdout.split()
+    for rel in files:
+        if rel.startswith(("images/", "results/")):
+            continue
+        os.makedirs(os.path.join(flow, os.path.dirname(rel)), exist_ok=True)
+        shutil.copy2(os.path.join(TUTORIAL, rel), os.path.join(flow, rel))
+    print("bench/cloud: flow field (tutorials/airwayBifurcation/Allrun -flow -test) ...",
+          flush=True)
+    w, _ = run(["./Allrun", "-flow", "-test"], flow, "log.bench")
+    print("bench/cloud: flow field done in %.0f s" % w, flush=True)
+    return flow
+
+
+def particle_dict(work, name, positions, mass_ratios, spheres):
+    """A variant of the tutorial's particles/particleDict."""
+    text = open(os.path.join(TUTORIAL, "particles", "particleDict")).read()
+    text = re.sub(r"(?m)^massRatios\s+\([^)]*\);", "massRatios (%s);" % mass_ratios, text)
+    text = re.sub(r"(?m)^spheres\s+\w+;", "spheres %s;" % ("yes" if spheres else "no"), text)
+    text = re.sub(r"(?m)^quick\s+\{[^}]*\}", "quick { positions %d; }" % positions, text)
+    path = os.path.join(work, "dicts", name)
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with open(path, "w") as f:
+        f.write(text)
+    return path
+
+
+def ipe_case(work, flow, name, pdict, integration=None):
+    """A particle run of the tutorial's set-up; integration: {entry: value}."""
+    case = os.path.join(work, "runs", name)
+    r = subprocess.run([sys.executable, SETUP, flow, case, "quick", pdict],
+                       capture_output=True, text=True)
+    if r.returncode != 0:
+        fail("setup.py for %s: %s" % (name, r.stdout + r.stderr))
+    props = os.path.join(case, "constant", "ipeCloudProperties")
+    text = open(props).read()
+    for key, value in (integration or {}).items():
+        text, n = re.subn(r"(?m)^(\s*%s\s+)[^;]+;" % key, r"\g<1>%s;" % value, text, count=1)
+        if n != 1:
+            fail("no entry %s in %s" % (key, props))
+    with open(props, "w") as f:
+        f.write(text)
+    return case
+
+
+def types_csv(case):
+    with open(os.path.join(case, "types.csv")) as f:
+        return list(csv.DictReader(f))
+
+
+def kinematic_case(work, spheres_case):
+    """OpenFOAM's kinematicCloud on the ipe spheres' mesh, field, positions and sizes."""
+    case = os.path.join(work, "runs", "kinematicCloud")
+    if os.path.isdir(case):
+        shutil.rmtree(case)
+    shutil.copytree(spheres_case, case, ignore=shutil.ignore_patterns(
+        "ipeCloudProperties", "log.*", "processor*"))
+    # icoUncoupledKinematicParcelFoam also reads the (laminar) momentum transport
+    shutil.copy(os.path.join(TUTORIAL, "constant", "turbulenceProperties"),
+                os.path.join(case, "constant"))
+    os.rename(os.path.join(case, "constant", "ipeCloudPositions"),
+              os.path.join(case, "constant", "kinematicCloudPositions"))
+    rho = re.search(r"rho0\s+([^;]+);",
+                    open(os.path.join(spheres_case, "constant", "ipeCloudProperties")).read())
+    inj = []
+    for t in types_csv(spheres_case):
+        inj.append("        %s { type manualInjection; massTotal 0; parcelBasisType fixed;"
+                   " nParticle 1; SOI 0; positionsFile \"kinematicCloudPositions\";"
+                   " U0 (0 0 0); sizeDistribution { type fixedValue;"
+                   " fixedValueDistribution { value %s; } } }" % (t["name"], t["d_eq"]))
+    text = open(os.path.join(HERE, "kinematicCloudProperties.template")).read()
+    text = text.replace("@INJECTORS@\n", "\n".join(inj) + "\n").replace("@RHO@", rho.group(1))
+    with open(os.path.join(case, "constant", "kinematicCloudProperties"), "w") as f:
+        f.write(text)
+    cd = os.path.join(case, "system", "controlDict")
+    text = re.sub(r"(?m)^application\s+\w+;", "application icoUncoupledKinematicParcelFoam;",
+                  open(cd).read())
+    with open(cd, "w") as f:
+        f.write(text)
+    return case
+
+
+def cloud_log(log, kinematic):
+    """The time loop of a cloud run, from its log: (CPU s, parcel-steps, sub-steps).
+
+    Per flow step: the parcels in flight at its end (kinematicCloud: current
+    parcels minus the stuck ones, which stay in the cloud, inactive; ipe: its
+    accounting block) and the solver's ExecutionTime. Counted from the end of
+    the first step (set-up and injection excluded) to the first step that ends
+    with none in flight: parcel-steps = the parcels in flight at the start of
+    each of those steps, CPU = the ExecutionTime between them (both clouds'
+    solvers print it every step; 0.01 s resolution)."""
+    steps = []  # (in flight, ExecutionTime, sub-steps so far)
+    current = stuck = sub = 0
+    inflight = None
+    for line in open(log):
+        if line.startswith("Time = "):
+            current = stuck = 0
+            inflight = None
+        m = re.match(r"\s+Current number of parcels\s+=\s+(\d+)", line)
+        if m:
+            current = int(m.group(1))
+        m = re.match(r"\s+- stick\s+=\s+(\d+)", line)
+        if m:
+            stuck += int(m.group(1))
+        if line.startswith("    ipe: injected = in flight"):
+            inflight = 0
+        m = re.match(r"^\s{8}\S+: \d+ = (\d+) \+", line)
+        if m and inflight is not None:
+            inflight += int(m.group(1))
+        m = re.match(r"^\s{8}integrator: (\d+) sub-steps", line)
+        if m:
+            sub = int(m.group(1))
+        m = re.match(r"^ExecutionTime = (\S+) s", line)
+        if m:
+            n = current - stuck if kinematic else inflight
+            steps.append((n, float(m.group(1)), sub))
+    if len(steps) < 2:
+        fail("%s: fewer than two time steps" % log)
+    last = next((k for k, st in enumerate(steps) if k > 0 and st[0] == 0), len(steps) - 1)
+    parcel_steps = sum(st[0] for st in steps[:last])
+    return steps[last][1] - steps[0][1], parcel_steps, steps[last][2] - steps[0][2]
+
+
+def last_time(case):
+    times = [t for t in os.listdir(case) if re.fullmatch(r"[0-9.eE+-]+", t) and t != "0"]
+    return max(times, key=float)
+
+
+def deposits(case):
+    """{ptype: (injected, [contact points of the deposits])} from the last time."""
+    d = os.path.join(case, last_time(case), "lagrangian", "ipeCloud")
+    ptype = [int(x[0]) for x in read_field(os.path.join(d, "ptype"))]
+    fate = [int(x[0]) for x in read_field(os.path.join(d, "fate"))]
+    contact = read_field(os.path.join(d, "contact"))
+    out = {}
+    for p, f, c in zip(ptype, fate, contact):
+        if f in (1, 2):
+            out.setdefault(p, []).append(c)
+    return out
+
+
+def machine(out):
+    lines = subprocess.run(["lscpu"], capture_output=True, text=True).stdout.splitlines()
+    keep = [ln for ln in lines if re.match(r"(Model name|CPU\(s\)|Thread|Core|Socket|CPU max)", ln)]
+    with open(os.path.join(out, "machine.txt"), "w") as f:
+        f.write("\n".join(keep) + "\n")
+    return "; ".join(re.sub(r"\s+", " ", ln) for ln in keep)
+
+
+def table(title, header, rows):
+    print("\n" + title)
+    w = [max(len(str(x)) for x in col) for col in zip(header, *rows)]
+    for r in [header] + rows:
+        print("  " + "  ".join(str(x).rjust(n) for x, n in zip(r, w)))
+
+
+def write_csv(path, header, rows):
+    with open(path, "w", newline="") as f:
+        wr = csv.writer(f)
+        wr.writerow(header)
+        wr.writerows(rows)
+
+
+def stage_cost(work, flow, out, positions):
+    variants = [
+        ("ipe spheres", "spheres", "()", True, {}),
+        ("ipe fibres", "fibres", "(0)", False, {}),
+        ("ipe fibres + inclusion", "fibresInclusion", "(0.05)", False, {}),
+    ]
+    cases = []
+    for label, name, mr, sph, integ in variants:
+        pd = particle_dict(work, name, positions, mr, sph)
+        cases.append((label, ipe_case(work, flow, name, pd, integ)))
+    kin = kinematic_case(work, cases[0][1])
+    header = ["cloud", "parcels", "deposited", "loop CPU [s]", "parcel-steps",
+              "us/parcel-step", "ratio", "sub-steps/parcel-step"]
+    every = [("OpenFOAM kinematicCloud", kin)] + cases
+    best = {}
+    # the machine's speed drifts between runs (a shared virtual machine): every
+    # cloud runs REPEATS times, interleaved, and the fastest time loop counts
+    for rep in range(REPEATS):
+        for label, case in every:
+            kinematic = case == kin
+            app = "icoUncoupledKinematicParcelFoam" if kinematic else "ipeParcelFoam"
+            cmd = [app] + (["-cloud", "kinematicCloud"] if kinematic else [])
+            print("bench/cloud: cost: %s (run %d of %d) ..." % (label, rep + 1, REPEATS),
+                  flush=True)
+            for t in os.listdir(case):
+                if re.fullmatch(r"[0-9.eE+-]+", t) and t != "0":
+                    shutil.rmtree(os.path.join(case, t))
+            run(cmd, case, "log.run")
+            cpu, steps, sub = cloud_log(os.path.join(case, "log.run"), kinematic)
+            if label not in best or cpu < best[label][0]:
+                best[label] = (cpu, steps, sub)
+    rows = []
+    base = None
+    for label, case in every:
+        kinematic = case == kin
+        cpu, steps, sub = best[label]
+        n = len(types_csv(case)) * positions
+        if kinematic:
+            log = open(os.path.join(case, "log.run")).read()
+            dep = sum(int(m) for m in re.findall(r"- stick\s+=\s+(\d+)",
+                                                 log.rsplit("\nTime = ", 1)[-1]))
+        else:
+            dep = sum(len(v) for v in deposits(case).values())
+        us = 1e6 * cpu / steps
+        if base is None:
+            base = us
+        rows.append([label, n, dep, "%.2f" % cpu, steps, "%.3f" % us, "%.2f" % (us / base),
+                     "-" if kinematic else "%.2f" % (sub / steps)])
+    write_csv(os.path.join(out, "cost.csv"), header, rows)
+    table("Cost per parcel-step, %d positions x 9 Stokes numbers, serial, fastest of %d:"
+          % (positions, REPEATS), header, rows)
+
+
+def decompose(case, n, method, dirs):
+    with open(os.path.join(case, "system", "decomposeParDict"), "w") as f:
+        f.write("FoamFile { version 2.0; format ascii; class dictionary;"
+                " object decomposeParDict; }\nnumberOfSubdomains %d;\nmethod %s;\n"
+                "coeffs { n (%s); }\n" % (n, method, dirs))
+    run(["decomposePar", "-force"], case, "log.decomposePar")
+
+
+def stage_scaling(work, flow, out, positions, npmax):
+    pd = particle_dict(work, "study", positions, "(0 0.025 0.05)", True)
+    serial = ipe_case(work, flow, "scaling_np1", pd)
+    print("bench/cloud: scaling: serial ...", flush=True)
+    w1, c1 = run(["ipeParcelFoam"], serial, "log.run")
+    t_end = last_time(serial)
+    layouts = [(2, "simple", "2 1 1"), (2, "simple", "1 2 1"), (2, "simple", "1 1 2"),
+               (2, "scotch", "1 1 1")]
+    if npmax >= 4:
+        layouts.append((4, "simple", "1 2 2"))
+    header = ["ranks", "decomposition", "wall [s]", "speed-up", "efficiency", "records",
+              "mismatches", "max |dx| [m]"]
+    rows = [[1, "-", "%.2f" % w1, "1.00", "1.00", "-", "-", "-"]]
+    for n, method, dirs in layouts:
+        label = method + ("" if method == "scotch" else " (%s)" % dirs)
+        name = "scaling_np%d_%s_%s" % (n, method, dirs.replace(" ", ""))
+        case = os.path.join(work, "runs", name)
+        if os.path.isdir(case):
+            shutil.rmtree(case)
+        shutil.copytree(serial, case, ignore=shutil.ignore_patterns(
+            "log.*", "processor*", t_end, "postProcessing"))
+        decompose(case, n, method, dirs)
+        print("bench/cloud: scaling: %d ranks, %s ..." % (n, label), flush=True)
+        w, _ = run(["mpirun", "--oversubscribe", "-np", str(n), "ipeParcelFoam", "-parallel"],
+                   case, "log.run")
+        run(["reconstructPar", "-latestTime"], case, "log.reconstructPar")
+        r = subprocess.run([sys.executable, RECORDS, "compare", serial, case, t_end],
+                           capture_output=True, text=True)
+        m = re.search(r"records (\d+) n-mismatch (\d+)", r.stdout)
+        dx = re.search(r"maxdiff position (\S+)", r.stdout)
+        if not m:
+            fail("cloudRecords.py compare %s %s: %s" % (serial, case, r.stdout + r.stderr))
+        over = n > os.cpu_count()
+        rows.append([n, label, "%.2f" % w, "%.2f" % (w1 / w) + ("*" if over else ""),
+                     "%.2f" % (w1 / w / n) + ("*" if over else ""), m.group(1), m.group(2),
+                     dx.group(1) if dx else "-"])
+    write_csv(os.path.join(out, "scaling.csv"), header, rows)
+    table("Parallel scaling, quick study (36 types x %d positions); * oversubscribed "
+          "(%d cores): equivalence only:" % (positions, os.cpu_count()), header, rows)
+
+
+def errors(ref, case, d_tube, ntypes):
+    """Largest |DE - DE_ref| and |mean contact - ref| / D over the types."""
+    a, b = deposits(ref), deposits(case)
+    n = len(read_field(os.path.join(ref, "constant", "ipeCloudPositions")))
+    e_de, e_x = 0.0, 0.0
+    for p in range(ntypes):
+        ra, rb = a.get(p, []), b.get(p, [])
+        e_de = max(e_de, abs(len(ra) - len(rb)) / n)
+        if ra and rb:
+            ma = [sum(c[i] for c in ra) / len(ra) for i in range(3)]
+            mb = [sum(c[i] for c in rb) / len(rb) for i in range(3)]
+            e_x = max(e_x, math.dist(ma, mb) / d_tube)
+    return e_de, e_x
+
+
+def stage_accuracy(work, flow, out, positions):
+    pd = particle_dict(work, "study", positions, "(0 0.025 0.05)", True)
+    runs = [("reference", {"rtol": "1e-4"})]
+    runs += [("etd2 rtol %s" % r, {"rtol": r}) for r in ("1e-1", "3e-2", "1e-2", "3e-3", "1e-3")]
+    runs += [("decoupled rtol 1e-2", {"model": "decoupled"}),
+             ("inertiaFree rtol 1e-2", {"model": "inertiaFree", "method": "dopri5"}),
+             ("auto rtol 1e-2", {"model": "auto"})]
+    d_tube = float(subprocess.run(
+        ["foamDictionary", "-entry", "D", "-value", os.path.join(flow, "system", "geometryDict")],
+        capture_output=True, text=True).stdout)
+    header = ["run", "CPU [s]", "sub-steps", "max |dDE|", "max |dx_mean|/D", "models"]
+    rows = []
+    ref = None
+    for label, integ in runs:
+        name = "accuracy_" + re.sub(r"[^A-Za-z0-9]+", "_", label)
+        case = ipe_case(work, flow, name, pd, integ)
+        print("bench/cloud: accuracy: %s ..." % label, flush=True)
+        run(["ipeParcelFoam"], case, "log.run")
+        cpu, _, sub = cloud_log(os.path.join(case, "log.run"), False)
+        models = sorted(set(re.findall(r"\): model (\w+)", open(os.path.join(case, "log.run")).read())))
+        ntypes = len(types_csv(case))
+        if ref is None:
+            ref = case
+            e_de, e_x = 0.0, 0.0
+        else:
+            e_de, e_x = errors(ref, case, d_tube, ntypes)
+        rows.append([label, "%.2f" % cpu, sub, "%.4f" % e_de, "%.4f" % e_x,
+                     "+".join(models) or "-"])
+    write_csv(os.path.join(out, "accuracy.csv"), header, rows)
+    table("Accuracy against cost, quick study (36 types x %d positions), serial; errors "
+          "against the reference (largest over the types):" % positions, header, rows)
+
+
+def main():
+    if len(sys.argv) != 6:
+        sys.exit(__doc__)
+    work, out = (os.path.abspath(a) for a in sys.argv[1:3])
+    stages, positions, npmax = sys.argv[3].split(","), int(sys.argv[4]), int(sys.argv[5])
+    unknown = set(stages) - {"cost", "scaling", "accuracy"}
+    if unknown:
+        fail("unknown stage(s) %s (cost, scaling, accuracy)" % ",".join(sorted(unknown)))
+    os.makedirs(out, exist_ok=True)
+    print("bench/cloud: machine: " + machine(out))
+    flow = flow_case(work)
+    if "cost" in stages:
+        stage_cost(work, flow, out, positions)
+    if "scaling" in stages:
+        stage_scaling(work, flow, out, positions, npmax)
+    if "accuracy" in stages:
+        stage_accuracy(work, flow, out, positions)
+
+
+if __name__ == "__main__":
+    main()
