@@ -473,6 +473,21 @@ void Foam::EllipsoidCloud<CloudType>::checkParcelProperties
 {
     CloudType::checkParcelProperties(parcel, lagrangianDt, fullyDescribed);
 
+    // A release point on a face between two cells: which of them it starts
+    // in, and so the sub-steps and the fluid it samples, depends on how the
+    // cells are split between processors (a face between two processors is
+    // given to the higher one). In its tet (cell centre, face triangle) the
+    // barycentric coordinate of the cell centre is then zero.
+    if (parcel.coordinates()[0] < 1e-9)
+    {
+        // Pout: OpenFOAM prints warnings of the master processor only
+        Pout<< "--> ipe warning: release position " << parcel.x0()
+            << " lies on a face of cell " << parcel.cell() << ": the cell it"
+            << " starts in, and so its path, may depend on the decomposition."
+            << " Move it off the face (positions from ipeSeedPatch never lie"
+            << " on faces)." << endl;
+    }
+
     double q[4];
     if (randomOrientation_)
     {
