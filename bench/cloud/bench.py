@@ -43,7 +43,6 @@ from foamFields import read_field  # noqa: E402
 
 TUTORIAL = os.path.join(ROOT, "tutorials", "airwayBifurcation")
 SETUP = os.path.join(TUTORIAL, "particles", "setup.py")
-RECORDS = os.path.join(ROOT, "bin", "cloudRecords.py")
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPEATS = 3  # runs per cloud in the cost stage; the fastest counts
 
@@ -290,6 +289,13 @@ def stage_cost(work, flow, out, positions):
     write_csv(os.path.join(out, "cost.csv"), header, rows)
     table("Cost per parcel-step, %d positions x 9 Stokes numbers, serial, fastest of %d:"
           % (positions, REPEATS), header, rows)
+    m = re.search(r"memory per parcel: (\d+) bytes \(the kinematic parcel it extends: (\d+)\)",
+                  open(os.path.join(cases[0][1], "log.run")).read())
+    if m:
+        print("  memory per parcel: ipe %s bytes, the KinematicParcel it extends %s bytes"
+              % m.groups())
+        with open(os.path.join(out, "memory.txt"), "w") as f:
+            f.write("ipe parcel %s bytes, KinematicParcel %s bytes\n" % m.groups())
 
 
 def decompose(case, n, method, dirs):
@@ -300,56 +306,70 @@ def decompose(case, n, method, dirs):
     run(["decomposePar", "-force"], case, "log.decomposePar")
 
 
+def deposited(case):
+    """{(ptype, release position): (patch, contact)} of the deposited parcels."""
+    d = os.path.join(case, last_time(case), "lagrangian", "ipeCloud")
+    f = {k: read_field(os.path.join(d, k)) for k in ("ptype", "x0", "fate", "depositPatch",
+                                                      "contact")}
+    return {(int(f["ptype"][i][0]),) + tuple(f["x0"][i]):
+            (int(f["depositPatch"][i][0]), f["contact"][i])
+            for i in range(len(f["ptype"])) if int(f["fate"][i][0]) in (1, 2)}
+
+
 def stage_scaling(work, flow, out, positions, npmax):
     pd = particle_dict(work, "study", positions, "(0 0.025 0.05)", True)
     serial = ipe_case(work, flow, "scaling_np1", pd)
     print("bench/cloud: scaling: serial ...", flush=True)
-    w1, c1 = run(["ipeParcelFoam"], serial, "log.run")
-    t_end = last_time(serial)
+    run(["ipeParcelFoam"], serial, "log.run")
+    t1, _, _ = cloud_log(os.path.join(serial, "log.run"), False)
+    ref = deposited(serial)
+    ntypes = len(types_csv(serial))
     layouts = [(2, "simple", "2 1 1"), (2, "simple", "1 2 1"), (2, "simple", "1 1 2"),
-               (2, "scotch", "1 1 1")]
+               (2, "random", "1 1 1")]
     if npmax >= 4:
         layouts.append((4, "simple", "1 2 2"))
-    header = ["ranks", "decomposition", "wall [s]", "speed-up", "efficiency", "records",
-              "mismatches", "max |dx| [m]"]
-    rows = [[1, "-", "%.2f" % w1, "1.00", "1.00", "-", "-", "-"]]
+    header = ["ranks", "decomposition", "loop wall [s]", "speed-up", "efficiency",
+              "deposits", "differ from serial", "max |dDE|", "max |d contact| [m]"]
+    rows = [[1, "-", "%.2f" % t1, "1.00", "1.00", len(ref), "-", "-", "-"]]
     for n, method, dirs in layouts:
-        label = method + ("" if method == "scotch" else " (%s)" % dirs)
+        label = method + ("" if method == "random" else " (%s)" % dirs)
         name = "scaling_np%d_%s_%s" % (n, method, dirs.replace(" ", ""))
         case = os.path.join(work, "runs", name)
         if os.path.isdir(case):
             shutil.rmtree(case)
         shutil.copytree(serial, case, ignore=shutil.ignore_patterns(
-            "log.*", "processor*", t_end, "postProcessing"))
+            "log.*", "processor*", last_time(serial), "postProcessing"))
         decompose(case, n, method, dirs)
         print("bench/cloud: scaling: %d ranks, %s ..." % (n, label), flush=True)
-        w, _ = run(["mpirun", "--oversubscribe", "-np", str(n), "ipeParcelFoam", "-parallel"],
-                   case, "log.run")
+        run(["mpirun", "--oversubscribe", "-np", str(n), "ipeParcelFoam", "-parallel"],
+            case, "log.run")
         run(["reconstructPar", "-latestTime"], case, "log.reconstructPar")
-        r = subprocess.run([sys.executable, RECORDS, "compare", serial, case, t_end],
-                           capture_output=True, text=True)
-        m = re.search(r"records (\d+) n-mismatch (\d+)", r.stdout)
-        dx = re.search(r"maxdiff position (\S+)", r.stdout)
-        if not m:
-            fail("cloudRecords.py compare %s %s: %s" % (serial, case, r.stdout + r.stderr))
+        # the master's ExecutionTime: Open MPI's waiting ranks spin, CPU = wall
+        tn, _, _ = cloud_log(os.path.join(case, "log.run"), False)
+        dep = deposited(case)
+        differ = len(set(ref) ^ set(dep)) + sum(
+            1 for k in set(ref) & set(dep) if ref[k][0] != dep[k][0])
+        dc = max((math.dist(ref[k][1], dep[k][1]) for k in set(ref) & set(dep)), default=0)
+        e_de, _ = errors(serial, case, 1.0, ntypes)
         over = n > os.cpu_count()
-        rows.append([n, label, "%.2f" % w, "%.2f" % (w1 / w) + ("*" if over else ""),
-                     "%.2f" % (w1 / w / n) + ("*" if over else ""), m.group(1), m.group(2),
-                     dx.group(1) if dx else "-"])
+        rows.append([n, label, "%.2f" % tn, "%.2f" % (t1 / tn) + ("*" if over else ""),
+                     "%.2f" % (t1 / tn / n) + ("*" if over else ""), len(dep), differ,
+                     "%.4f" % e_de, "%.2g" % dc])
     write_csv(os.path.join(out, "scaling.csv"), header, rows)
     table("Parallel scaling, quick study (36 types x %d positions); * oversubscribed "
           "(%d cores): equivalence only:" % (positions, os.cpu_count()), header, rows)
 
 
 def errors(ref, case, d_tube, ntypes):
-    """Largest |DE - DE_ref| and |mean contact - ref| / D over the types."""
+    """Largest |DE - DE_ref| over the types, and of |mean contact - ref| / D over the
+    types with at least 10 deposits in the reference (a mean of a few is noise)."""
     a, b = deposits(ref), deposits(case)
     n = len(read_field(os.path.join(ref, "constant", "ipeCloudPositions")))
     e_de, e_x = 0.0, 0.0
     for p in range(ntypes):
         ra, rb = a.get(p, []), b.get(p, [])
         e_de = max(e_de, abs(len(ra) - len(rb)) / n)
-        if ra and rb:
+        if len(ra) >= 10 and rb:
             ma = [sum(c[i] for c in ra) / len(ra) for i in range(3)]
             mb = [sum(c[i] for c in rb) / len(rb) for i in range(3)]
             e_x = max(e_x, math.dist(ma, mb) / d_tube)

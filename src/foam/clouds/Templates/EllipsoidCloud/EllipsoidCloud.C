@@ -127,7 +127,10 @@ void Foam::EllipsoidCloud<CloudType>::readSettings()
         << ", initialVelocity " << (velocityFromFluid_ ? "fluid" : "zero")
         << ", initialAngularVelocity " << (omegaFromFluid_ ? "fluid" : "zero")
         << ", seed " << seed_ << ", maxAge " << maxAge_
-        << ", interception " << interception_ << nl << endl;
+        << ", interception " << interception_ << nl
+        << "    memory per parcel: " << sizeof(parcelType) << " bytes (the"
+        << " kinematic parcel it extends: "
+        << sizeof(typename parcelType::baseParcelType) << ")" << nl << endl;
 }
 
 

@@ -82,6 +82,9 @@ public:
     //- Use the base class constant properties
     typedef typename ParcelType::constantProperties constantProperties;
 
+    //- The parcel type this one extends
+    typedef ParcelType baseParcelType;
+
     //- Tracking data: the base's interpolators plus one for grad(U)
     class trackingData
     :
