@@ -44,7 +44,8 @@ from foamFields import read_field  # noqa: E402
 TUTORIAL = os.path.join(ROOT, "tutorials", "airwayBifurcation")
 SETUP = os.path.join(TUTORIAL, "particles", "setup.py")
 HERE = os.path.dirname(os.path.abspath(__file__))
-REPEATS = 3  # runs per cloud in the cost stage; the fastest counts
+REPEATS = 3  # runs of each cost case; the fastest counts
+REPEATS_LONG = 2  # the same for the longer runs of the scaling and accuracy stages
 
 
 def fail(msg):
@@ -198,6 +199,14 @@ def cloud_log(log, kinematic):
     return steps[last][1] - steps[0][1], parcel_steps, steps[last][2] - steps[0][2]
 
 
+def loop_wall(log):
+    """ipeParcelFoam's wall-clock time of the whole time loop (injection included)."""
+    m = re.search(r"ipe: time loop wall clock (\S+) s", open(log).read())
+    if not m:
+        fail("%s: no 'ipe: time loop wall clock' line" % log)
+    return float(m.group(1))
+
+
 def last_time(case):
     times = [t for t in os.listdir(case) if re.fullmatch(r"[0-9.eE+-]+", t) and t != "0"]
     return max(times, key=float)
@@ -252,23 +261,23 @@ def stage_cost(work, flow, out, positions):
     header = ["cloud", "parcels", "deposited", "loop CPU [s]", "parcel-steps",
               "us/parcel-step", "ratio", "sub-steps/parcel-step"]
     every = [("OpenFOAM kinematicCloud", kin)] + cases
-    best = {}
-    # the machine's speed drifts between runs (a shared virtual machine): every
-    # cloud runs REPEATS times, interleaved, and the fastest time loop counts
-    for rep in range(REPEATS):
-        for label, case in every:
-            kinematic = case == kin
-            app = "icoUncoupledKinematicParcelFoam" if kinematic else "ipeParcelFoam"
-            cmd = [app] + (["-cloud", "kinematicCloud"] if kinematic else [])
-            print("bench/cloud: cost: %s (run %d of %d) ..." % (label, rep + 1, REPEATS),
-                  flush=True)
-            for t in os.listdir(case):
-                if re.fullmatch(r"[0-9.eE+-]+", t) and t != "0":
-                    shutil.rmtree(os.path.join(case, t))
-            run(cmd, case, "log.run")
-            cpu, steps, sub = cloud_log(os.path.join(case, "log.run"), kinematic)
-            if label not in best or cpu < best[label][0]:
-                best[label] = (cpu, steps, sub)
+    counts = {}
+
+    def timer_for(label, kinematic):
+        def timer(log):
+            cpu, steps, sub = cloud_log(log, kinematic)
+            counts[label] = (steps, sub)
+            return cpu, steps
+        return timer
+
+    jobs = []
+    for label, case in every:
+        kinematic = case == kin
+        cmd = (["icoUncoupledKinematicParcelFoam", "-cloud", "kinematicCloud"] if kinematic
+               else ["ipeParcelFoam"])
+        jobs.append((label, case, cmd, timer_for(label, kinematic)))
+    times = fastest(jobs, REPEATS, "cost")
+    best = {label: (times[label],) + counts[label] for label, _ in every}
     rows = []
     base = None
     for label, case in every:
@@ -319,45 +328,51 @@ def deposited(case):
 def stage_scaling(work, flow, out, positions, npmax):
     pd = particle_dict(work, "study", positions, "(0 0.025 0.05)", True)
     serial = ipe_case(work, flow, "scaling_np1", pd)
-    print("bench/cloud: scaling: serial ...", flush=True)
-    run(["ipeParcelFoam"], serial, "log.run")
-    t1, _, _ = cloud_log(os.path.join(serial, "log.run"), False)
-    ref = deposited(serial)
-    ntypes = len(types_csv(serial))
     layouts = [(2, "simple", "2 1 1"), (2, "simple", "1 2 1"), (2, "simple", "1 1 2"),
                (2, "random", "1 1 1")]
     if npmax >= 4:
         layouts.append((4, "simple", "1 2 2"))
+
+    def timer(log):
+        return loop_wall(log), cloud_log(log, False)[2]
+
+    jobs = [("serial", serial, ["ipeParcelFoam"], timer)]
+    for n, method, dirs in layouts:
+        label = method + ("" if method == "random" else " (%s)" % dirs)
+        case = os.path.join(work, "runs", "scaling_np%d_%s_%s" % (n, method, dirs.replace(" ", "")))
+        if os.path.isdir(case):
+            shutil.rmtree(case)
+        shutil.copytree(serial, case)
+        decompose(case, n, method, dirs)
+        # a repeated run starts from the decomposed initial state again
+        cmd = ["bash", "-c", "rm -rf processor*/[1-9]* processor*/0.[0-9]* && mpirun "
+               "--oversubscribe -np %d ipeParcelFoam -parallel" % n]
+        jobs.append(("%d %s" % (n, label), case, cmd, timer))
+    times = fastest(jobs, REPEATS_LONG, "scaling")
+
+    t1 = times["serial"]
+    ref = deposited(serial)
+    ntypes = len(types_csv(serial))
     header = ["ranks", "decomposition", "loop wall [s]", "speed-up", "efficiency",
               "deposits", "differ from serial", "max |dDE|", "max |d contact| [m]"]
     rows = [[1, "-", "%.2f" % t1, "1.00", "1.00", len(ref), "-", "-", "-"]]
-    for n, method, dirs in layouts:
-        label = method + ("" if method == "random" else " (%s)" % dirs)
-        name = "scaling_np%d_%s_%s" % (n, method, dirs.replace(" ", ""))
-        case = os.path.join(work, "runs", name)
-        if os.path.isdir(case):
-            shutil.rmtree(case)
-        shutil.copytree(serial, case, ignore=shutil.ignore_patterns(
-            "log.*", "processor*", last_time(serial), "postProcessing"))
-        decompose(case, n, method, dirs)
-        print("bench/cloud: scaling: %d ranks, %s ..." % (n, label), flush=True)
-        run(["mpirun", "--oversubscribe", "-np", str(n), "ipeParcelFoam", "-parallel"],
-            case, "log.run")
+    for (n, method, dirs), (label, case, _, _) in zip(layouts, jobs[1:]):
         run(["reconstructPar", "-latestTime"], case, "log.reconstructPar")
-        # the master's ExecutionTime: Open MPI's waiting ranks spin, CPU = wall
-        tn, _, _ = cloud_log(os.path.join(case, "log.run"), False)
         dep = deposited(case)
         differ = len(set(ref) ^ set(dep)) + sum(
             1 for k in set(ref) & set(dep) if ref[k][0] != dep[k][0])
         dc = max((math.dist(ref[k][1], dep[k][1]) for k in set(ref) & set(dep)), default=0)
         e_de, _ = errors(serial, case, 1.0, ntypes)
+        tn = times[label]
         over = n > os.cpu_count()
-        rows.append([n, label, "%.2f" % tn, "%.2f" % (t1 / tn) + ("*" if over else ""),
+        rows.append([n, label.split(" ", 1)[1], "%.2f" % tn,
+                     "%.2f" % (t1 / tn) + ("*" if over else ""),
                      "%.2f" % (t1 / tn / n) + ("*" if over else ""), len(dep), differ,
                      "%.4f" % e_de, "%.2g" % dc])
     write_csv(os.path.join(out, "scaling.csv"), header, rows)
-    table("Parallel scaling, quick study (36 types x %d positions); * oversubscribed "
-          "(%d cores): equivalence only:" % (positions, os.cpu_count()), header, rows)
+    table("Parallel scaling, quick study (36 types x %d positions), fastest of %d; "
+          "* oversubscribed (%d cores): equivalence only:"
+          % (positions, REPEATS_LONG, os.cpu_count()), header, rows)
 
 
 def errors(ref, case, d_tube, ntypes):
@@ -376,6 +391,27 @@ def errors(ref, case, d_tube, ntypes):
     return e_de, e_x
 
 
+def fastest(jobs, repeats, what):
+    """Runs every (label, case, cmd, timer) job `repeats` times, interleaved (the machine's
+    speed drifts between runs: a shared virtual machine), and returns {label: fastest time}.
+    The results themselves do not change between repeats (checked: same sub-steps)."""
+    best, sub = {}, {}
+    for rep in range(repeats):
+        for label, case, cmd, timer in jobs:
+            print("bench/cloud: %s: %s (run %d of %d) ..." % (what, label, rep + 1, repeats),
+                  flush=True)
+            for t in os.listdir(case):
+                if re.fullmatch(r"[0-9.eE+-]+", t) and t != "0":
+                    shutil.rmtree(os.path.join(case, t))
+            run(cmd, case, "log.run")
+            t, n = timer(os.path.join(case, "log.run"))
+            if label in sub and n != sub[label]:
+                fail("%s: %d sub-steps in one run, %d in another" % (label, n, sub[label]))
+            sub[label] = n
+            best[label] = min(best.get(label, t), t)
+    return best
+
+
 def stage_accuracy(work, flow, out, positions):
     pd = particle_dict(work, "study", positions, "(0 0.025 0.05)", True)
     runs = [("reference", {"rtol": "1e-4"})]
@@ -386,27 +422,32 @@ def stage_accuracy(work, flow, out, positions):
     d_tube = float(subprocess.run(
         ["foamDictionary", "-entry", "D", "-value", os.path.join(flow, "system", "geometryDict")],
         capture_output=True, text=True).stdout)
-    header = ["run", "CPU [s]", "sub-steps", "max |dDE|", "max |dx_mean|/D", "models"]
-    rows = []
-    ref = None
+
+    def timer(log):
+        cpu, _, sub = cloud_log(log, False)
+        return cpu, sub
+
+    cases = []
     for label, integ in runs:
         name = "accuracy_" + re.sub(r"[^A-Za-z0-9]+", "_", label)
-        case = ipe_case(work, flow, name, pd, integ)
-        print("bench/cloud: accuracy: %s ..." % label, flush=True)
-        run(["ipeParcelFoam"], case, "log.run")
-        cpu, _, sub = cloud_log(os.path.join(case, "log.run"), False)
-        models = sorted(set(re.findall(r"\): model (\w+)", open(os.path.join(case, "log.run")).read())))
-        ntypes = len(types_csv(case))
-        if ref is None:
-            ref = case
-            e_de, e_x = 0.0, 0.0
-        else:
-            e_de, e_x = errors(ref, case, d_tube, ntypes)
-        rows.append([label, "%.2f" % cpu, sub, "%.4f" % e_de, "%.4f" % e_x,
+        cases.append((label, ipe_case(work, flow, name, pd, integ), ["ipeParcelFoam"], timer))
+    # the reference once (its time is context only), the others the fastest of REPEATS
+    best = fastest(cases[:1], 1, "accuracy")
+    best.update(fastest(cases[1:], REPEATS_LONG, "accuracy"))
+    header = ["run", "CPU [s]", "sub-steps", "max |dDE|", "max |dx_mean|/D", "models"]
+    rows = []
+    ref = cases[0][1]
+    for label, case, _, _ in cases:
+        log = open(os.path.join(case, "log.run")).read()
+        _, _, sub = cloud_log(os.path.join(case, "log.run"), False)
+        models = sorted(set(re.findall(r"\): model (\w+)", log)))
+        e_de, e_x = errors(ref, case, d_tube, len(types_csv(case))) if case != ref else (0, 0)
+        rows.append([label, "%.2f" % best[label], sub, "%.4f" % e_de, "%.4f" % e_x,
                      "+".join(models) or "-"])
     write_csv(os.path.join(out, "accuracy.csv"), header, rows)
-    table("Accuracy against cost, quick study (36 types x %d positions), serial; errors "
-          "against the reference (largest over the types):" % positions, header, rows)
+    table("Accuracy against cost, quick study (36 types x %d positions), serial, fastest of "
+          "%d; errors against the reference (largest over the types):" % (positions, REPEATS_LONG),
+          header, rows)
 
 
 def main():

@@ -64,6 +64,10 @@ int main(int argc, char *argv[])
 
     Info<< "\nStarting time loop\n" << endl;
 
+    // Wall-clock time of the time loop, finer than ClockTime (whole seconds),
+    // for benchmarks (bench/cloud)
+    const clockTime loopClock;
+
     while (runTime.loop())
     {
         Info<< "Time = " << runTime.timeName() << nl << endl;
@@ -116,6 +120,8 @@ int main(int argc, char *argv[])
         runTime.printExecutionTime(Info);
     }
 
+    Info<< "ipe: time loop wall clock " << loopClock.elapsedTime() << " s" << nl
+        << endl;
     Info<< "End\n" << endl;
 
     return 0;
