@@ -243,6 +243,8 @@ int ipe_body_init(ipe_body *b, const ipe_params *p, char *msg, size_t msglen)
             t.JC_b[3 * i + j] = JG - t.m * (d * rC2 - t.rC_b[i] * t.rC_b[j]);
         }
     }
+    ipe_sym3_inverse(t.JG_b, t.JGi_b);
+    ipe_sym3_inverse(t.JC_b, t.JCi_b);
 
     ipe_resistance_translation(lambda, &t.K[0], &t.K[1]);
     t.K[2] = t.K[1];
@@ -266,7 +268,8 @@ int ipe_body_init(ipe_body *b, const ipe_params *p, char *msg, size_t msglen)
     }
 
     if (!isfinite(t.V) || !isfinite(t.m) || !all_finite(t.JG_b, 9) || !all_finite(t.JC_b, 9) ||
-        !all_finite(t.Dt_b, 3) || !all_finite(t.cr_b, 3) || !isfinite(t.cs_b) || !(t.V > 0.0)) {
+        !all_finite(t.JGi_b, 9) || !all_finite(t.JCi_b, 9) || !all_finite(t.Dt_b, 3) ||
+        !all_finite(t.cr_b, 3) || !isfinite(t.cs_b) || !(t.V > 0.0)) {
         return report(msg, msglen, IPE_ENONFINITE,
                       "a3 = %g m, rho_e = %g: the mass properties over- or underflow", a3,
                       p->rho_e);

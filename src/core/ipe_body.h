@@ -45,21 +45,23 @@ typedef struct {
 /* Everything derived from ipe_params; filled by ipe_body_init, read-only afterwards.
  * Resistances are stored per unit viscosity so that one body serves any fluid. */
 typedef struct {
-    ipe_params p;      /* the parameters it was built from */
-    double lambda;     /* aspect ratio [-] */
-    double a[3];       /* semi-axes a1, a2, a3 [m] */
-    double d_eq;       /* volume-equivalent diameter [m] */
-    double V;          /* volume [m^3] */
-    double rho_e;      /* matrix density [kg m^-3] */
-    double rho_s;      /* inclusion density [kg m^-3] (= rho_e when homogeneous) */
-    double r_s;        /* inclusion radius [m] (0 when homogeneous) */
-    double m_e;        /* matrix mass rho_e V [kg] */
-    double dm_s;       /* excess mass of the inclusion (rho_s - rho_e) 4/3 pi r_s^3 [kg] */
-    double m;          /* total mass [kg] */
-    double rho_p;      /* mean density m / V [kg m^-3] */
-    double rC_b[3];    /* barycentre offset C - G, body frame [m] (Eq. 18) */
-    double JG_b[9];    /* inertia tensor about G, body frame [kg m^2] (Eq. 19-25) */
-    double JC_b[9];    /* inertia tensor about C, body frame [kg m^2] (Steiner, Eq. 20) */
+    ipe_params p;    /* the parameters it was built from */
+    double lambda;   /* aspect ratio [-] */
+    double a[3];     /* semi-axes a1, a2, a3 [m] */
+    double d_eq;     /* volume-equivalent diameter [m] */
+    double V;        /* volume [m^3] */
+    double rho_e;    /* matrix density [kg m^-3] */
+    double rho_s;    /* inclusion density [kg m^-3] (= rho_e when homogeneous) */
+    double r_s;      /* inclusion radius [m] (0 when homogeneous) */
+    double m_e;      /* matrix mass rho_e V [kg] */
+    double dm_s;     /* excess mass of the inclusion (rho_s - rho_e) 4/3 pi r_s^3 [kg] */
+    double m;        /* total mass [kg] */
+    double rho_p;    /* mean density m / V [kg m^-3] */
+    double rC_b[3];  /* barycentre offset C - G, body frame [m] (Eq. 18) */
+    double JG_b[9];  /* inertia tensor about G, body frame [kg m^2] (Eq. 19-25) */
+    double JC_b[9];  /* inertia tensor about C, body frame [kg m^2] (Steiner, Eq. 20) */
+    double JGi_b[9]; /* J_G^-1 and J_C^-1 [kg^-1 m^-2]: every right-hand side applies them */
+    double JCi_b[9];
     double K[3];       /* translational resistance K11, K22, K33 [-] */
     double Dt_b[3];    /* translational drag per unit viscosity: pi a3 K_i [m] */
     double cr_b[3];    /* rotational resistance per unit viscosity [m^3] (ipe_resistance.h) */

@@ -55,19 +55,6 @@ const double *ipe_dynamics_mass_matrix_b(const ipe_body *b, ipe_model model)
     }
 }
 
-/* Solves the symmetric 3x3 system J x = r by the adjugate (J SPD, so det > 0). */
-static void sym3_solve(const double J[9], const double r[3], double x[3])
-{
-    const double c00 = J[4] * J[8] - J[5] * J[7], c01 = J[5] * J[6] - J[3] * J[8],
-                 c02 = J[3] * J[7] - J[4] * J[6];
-    const double c11 = J[0] * J[8] - J[2] * J[6], c12 = J[1] * J[6] - J[0] * J[7];
-    const double c22 = J[0] * J[4] - J[1] * J[3];
-    const double inv = 1.0 / (J[0] * c00 + J[1] * c01 + J[2] * c02);
-    x[0] = inv * (c00 * r[0] + c01 * r[1] + c02 * r[2]);
-    x[1] = inv * (c01 * r[0] + c11 * r[1] + c12 * r[2]);
-    x[2] = inv * (c02 * r[0] + c12 * r[1] + c22 * r[2]);
-}
-
 /* r = T_b - w_b x (J w_b): the torque less the gyroscopic term, body axes. */
 static void euler_rhs(const double J[9], const double w_b[3], const double T_b[3], double r[3])
 {
@@ -113,8 +100,8 @@ int ipe_dynamics_rhs(const ipe_body *b, ipe_model model, const ipe_fluid *f, con
          * vacuum exactly free of angular acceleration (CASES A2) instead of to rounding.
          * The 6x6 system is solved exactly by block elimination: the first row gives
          * a = y1/m + rC x dw, and the Schur complement of m I, J_G + m [rC]x^2, is J_C
-         * (Steiner, Eq. 20), so J_C dw = y2 - rC x y1: one 3x3 solve instead of a 6x6
-         * Cholesky factorisation per call (85 instead of 214 ns per rhs call). */
+         * (Steiner, Eq. 20), so dw = J_C^-1 (y2 - rC x y1), J_C^-1 precomputed per body, instead of
+         * a 6x6 Cholesky factorisation per call (85 instead of 214 ns per rhs call). */
         double T[3], y[6], wr[3], wwr[3], Fng[3];
         for (int i = 0; i < 3; ++i) {
             T[i] = ld.jeffery[i];
@@ -134,7 +121,7 @@ int ipe_dynamics_rhs(const ipe_body *b, ipe_model model, const ipe_fluid *f, con
         for (int i = 0; i < 3; ++i) {
             r2[i] = y[3 + i] - ry1[i];
         }
-        sym3_solve(b->JC_b, r2, dw_b);
+        ipe_mv3(b->JCi_b, r2, dw_b);
         ipe_cross3(b->rC_b, dw_b, rdw);
         for (int i = 0; i < 3; ++i) {
             a_b[i] = y[i] / b->m + rdw[i];
@@ -159,7 +146,7 @@ int ipe_dynamics_rhs(const ipe_body *b, ipe_model model, const ipe_fluid *f, con
         }
         ipe_mv3(R, TC, TC_b);
         euler_rhs(b->JC_b, w_b, TC_b, r);
-        sym3_solve(b->JC_b, r, dw_b);
+        ipe_mv3(b->JCi_b, r, dw_b);
         ipe_mtv3(R, dw_b, dw);
         double dwr[3], wr[3], wwr[3];
         ipe_cross3(dw, rC, dwr);
@@ -177,7 +164,7 @@ int ipe_dynamics_rhs(const ipe_body *b, ipe_model model, const ipe_fluid *f, con
         }
         ipe_mv3(R, T, T_b);
         euler_rhs(b->JG_b, w_b, T_b, r);
-        sym3_solve(b->JG_b, r, dw_b);
+        ipe_mv3(b->JGi_b, r, dw_b);
         ipe_mtv3(R, dw_b, dw);
     }
     if (!finite6(a, dw)) {

@@ -39,6 +39,20 @@ static inline void ipe_mtv3(const double A[9], const double x[3], double y[3])
     y[2] = A[2] * x[0] + A[5] * x[1] + A[8] * x[2];
 }
 
+/* Ji = J^-1 of a symmetric positive definite 3x3 matrix, by the adjugate. */
+static inline void ipe_sym3_inverse(const double J[9], double Ji[9])
+{
+    const double c00 = J[4] * J[8] - J[5] * J[7], c01 = J[5] * J[6] - J[3] * J[8],
+                 c02 = J[3] * J[7] - J[4] * J[6];
+    const double c11 = J[0] * J[8] - J[2] * J[6], c12 = J[1] * J[6] - J[0] * J[7];
+    const double c22 = J[0] * J[4] - J[1] * J[3];
+    const double inv = 1.0 / (J[0] * c00 + J[1] * c01 + J[2] * c02);
+    const double A[9] = {c00, c01, c02, c01, c11, c12, c02, c12, c22};
+    for (int k = 0; k < 9; ++k) {
+        Ji[k] = inv * A[k];
+    }
+}
+
 /* Cholesky factorisation of a symmetric positive definite n x n matrix (n <= 6), row-major:
  * writes the lower factor L (A = L L^T) into Lout. Returns 0, or -1 if A is not SPD. */
 int ipe_chol(int n, const double *A, double *Lout);

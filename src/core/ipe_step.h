@@ -32,7 +32,8 @@
 extern "C" {
 #endif
 
-/* Componentwise error estimate of one step, lab frame. */
+/* Local error estimate of one step. Components in the lab frame or in any rotation of it (etd2:
+ * its frozen body axes): only their norms are used. */
 typedef struct {
     double x[3];  /* position [m] */
     double v[3];  /* velocity [m s^-1] */

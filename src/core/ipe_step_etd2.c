@@ -122,7 +122,15 @@ static int etd2_apply(const ipe_body *b, ipe_model model, const ipe_fluid *f, do
     ipe_sparse6_mv(&md->Si_nz, V0_b, z0);
     for (int i = 0; i < 6; ++i) {
         r[i] = f->mu * md->lam[i];
-        phi123(-r[i] * h, E + i, p1 + i, p2 + i, p3 + i);
+        if (i > 0 && r[i] == r[i - 1]) {
+            /* repeated rates (sorted, so adjacent): axisymmetric bodies have 2-4 distinct */
+            E[i] = E[i - 1];
+            p1[i] = p1[i - 1];
+            p2[i] = p2[i - 1];
+            p3[i] = p3[i - 1];
+        } else {
+            phi123(-r[i] * h, E + i, p1 + i, p2 + i, p3 + i);
+        }
     }
 
     double n0[6], na[6], za[6], Pa[6], dn[6], z1[6], P1[6];
@@ -154,17 +162,18 @@ static int etd2_apply(const ipe_body *b, ipe_model model, const ipe_fluid *f, do
     ipe_state s1;
     assemble(in, md, R0, P1, z1, &s1);
     if (err) {
+        /* in the frozen body axes R0: the error norms do not depend on the frame */
         double ez[6], eP[6], e_b[6];
         for (int i = 0; i < 6; ++i) {
             ez[i] = h * p2[i] * dn[i];
             eP[i] = h * h * p3[i] * dn[i];
         }
         ipe_sparse6_mv(&md->S_nz, eP, e_b);
-        ipe_mtv3(R0, e_b, err->x);
-        ipe_mtv3(R0, e_b + 3, err->th);
+        memcpy(err->x, e_b, sizeof err->x);
+        memcpy(err->th, e_b + 3, sizeof err->th);
         ipe_sparse6_mv(&md->S_nz, ez, e_b);
-        ipe_mtv3(R0, e_b, err->v);
-        ipe_mtv3(R0, e_b + 3, err->w);
+        memcpy(err->v, e_b, sizeof err->v);
+        memcpy(err->w, e_b + 3, sizeof err->w);
     }
     *out = s1;
     return IPE_SUCCESS;
