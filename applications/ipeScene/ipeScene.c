@@ -1133,6 +1133,7 @@ int main(int argc, char **argv)
     int nsv = 0, i;
     const char *study = NULL;
     static char namebuf[128];
+    char incl_opt[128] = ""; /* the last inclusion size or place option given */
 
     cfg_default(&c);
     for (i = 1; i < argc; ++i) {
@@ -1172,6 +1173,8 @@ int main(int argc, char **argv)
             }
             val = argv[++i];
         }
+        if (!strncmp(n, "d-s", 3) || !strcmp(n, "r-s-a2") || !strncmp(n, "offset", 6))
+            snprintf(incl_opt, sizeof incl_opt, "%s", n); /* checked after the last option */
 #define NUM(field)    (parse_double(n, val, &(field)))
 #define POS(field)    (parse_positive(n, val, &(field)))
 #define NONNEG(field) (parse_nonneg(n, val, &(field)))
@@ -1425,6 +1428,20 @@ int main(int argc, char **argv)
 #undef NUM
 #undef POS
 #undef NONNEG
+    }
+
+    /* an inclusion's size or place given for a homogeneous particle would be silently unused */
+    if (incl_opt[0] && c.incl == INC_NONE && !study) {
+        int k, swept = 0;
+        for (k = 0; k < nsv; ++k)
+            swept |= !strcmp(sv[k].name, "rho_ratio") || !strncmp(sv[k].name, "mhat", 4);
+        if (!swept) {
+            fprintf(stderr,
+                    "ipeScene: option --%s: the particle is homogeneous (no --rho-ratio, "
+                    "--mass-ratio or --mass-ratio-fixed), so an inclusion option has no effect\n",
+                    incl_opt);
+            return 2;
+        }
     }
 
     if (study) {
