@@ -14,9 +14,13 @@ stageParticles() {
     (
         cd "$run" || exit 1
         if [ "$nProcs" -gt 1 ]; then
+            # split across the flow, x2 (one daughter per rank for 2), not in
+            # slabs across x1 as the flow: the released particles travel as one
+            # cloud, and slabs across x1 would keep one rank busy at a time
+            # (bench/cloud: speed-up 1.59 with (1 2 1), 1.01 with (2 1 1))
             cp ../system/decomposeParDict system/
             sed -i -e "s/^numberOfSubdomains[[:space:]].*/numberOfSubdomains $nProcs;/" \
-                -e "s/^\([[:space:]]*n[[:space:]]\{1,\}\)(.*/\1($nProcs 1 1);/" \
+                -e "s/^\([[:space:]]*n[[:space:]]\{1,\}\)(.*/\1(1 $nProcs 1);/" \
                 system/decomposeParDict
             runApplication decomposePar -force || exit 1
             mpirun --oversubscribe -np "$nProcs" ipeParcelFoam -parallel \
