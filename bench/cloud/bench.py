@@ -20,10 +20,11 @@ Stages (every number from this run, on this machine):
             with several decompositions: speed-up, efficiency, and the sorted
             deposition and escape records against the serial run.
   accuracy  the same study at integrator tolerances 1e-1 .. 1e-3, the
-            decoupled and inertia-free models and model auto, against a
-            tight-tolerance reference (rtol 1e-4): the largest error over the
-            types of the deposition efficiency and of the mean deposition
-            position (by the tube diameter D), against CPU time.
+            decoupled and inertia-free models, model auto and longer tracking
+            sub-steps (maxCo 0.6, 1), against a tight-tolerance reference
+            (rtol 1e-4, maxCo 0.3): the largest error over the types of the
+            deposition efficiency and of the mean deposition position (by the
+            tube diameter D), against CPU time.
 Writes OUT/{cost,scaling,accuracy}.csv, machine.txt and prints the
 tables (the README's performance section shows them).
 """
@@ -418,7 +419,9 @@ def stage_accuracy(work, flow, out, positions):
     runs += [("etd2 rtol %s" % r, {"rtol": r}) for r in ("1e-1", "3e-2", "1e-2", "3e-3", "1e-3")]
     runs += [("decoupled rtol 1e-2", {"model": "decoupled"}),
              ("inertiaFree rtol 1e-2", {"model": "inertiaFree", "method": "dopri5"}),
-             ("auto rtol 1e-2", {"model": "auto"})]
+             ("auto rtol 1e-2", {"model": "auto"}),
+             ("maxCo 0.6 rtol 1e-2", {"maxCo": "0.6"}),
+             ("maxCo 1 rtol 1e-2", {"maxCo": "1"})]
     d_tube = float(subprocess.run(
         ["foamDictionary", "-entry", "D", "-value", os.path.join(flow, "system", "geometryDict")],
         capture_output=True, text=True).stdout)

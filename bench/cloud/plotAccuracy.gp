@@ -1,7 +1,7 @@
 # bench/cloud: accuracy against cost of the quick bifurcation study (accuracy.csv of
 # bench.py): the largest error over the particle types of the deposition efficiency and of
 # the mean deposition position, against CPU time; etd2 at five tolerances (labelled), the
-# decoupled and inertia-free models and model auto at rtol 1e-2.
+# decoupled and inertia-free models, model auto and maxCo 0.6 and 1, all at rtol 1e-2.
 #   gnuplot -e "dir='results'" plotAccuracy.gp
 if (!exists("dir")) dir = 'results'
 set datafile separator ','
@@ -30,6 +30,10 @@ do for [c in "4 5"] {
          '' every ::2 using (is("inertiaFree") ? $2 : NaN):(lo(column(col))) \
             with points pt 9 ps 1.6 lc rgb '#d62728' title 'inertia-free (dopri5)', \
          '' every ::2 using (is("auto") ? $2 : NaN):(lo(column(col))) \
-            with points pt 6 ps 2.0 lw 2 lc rgb '#ff7f0e' title 'model auto'
+            with points pt 6 ps 2.0 lw 2 lc rgb '#ff7f0e' title 'model auto', \
+         '' every ::2 using (is("maxCo") ? $2 : NaN):(lo(column(col))) \
+            with linespoints pt 13 ps 1.4 lc rgb '#9467bd' title 'maxCo 0.6, 1 (rtol 1e-2; others 0.3)', \
+         '' every ::2 using (is("maxCo") ? $2 : NaN):(lo(column(col))):(substr(strcol(1), 1, strstrt(strcol(1), " rtol") - 1)) \
+            with labels left offset 0.8,-0.6 font ',8' textcolor rgb '#9467bd' notitle
 }
 unset multiplot
