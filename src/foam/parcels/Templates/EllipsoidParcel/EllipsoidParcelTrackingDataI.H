@@ -17,11 +17,17 @@ inline Foam::EllipsoidParcel<ParcelType>::trackingData::trackingData
     ParcelType::trackingData(cloud, part),
     gradUInterp_
     (
+        // grad(U)'s own entry (its field name, "ipe:grad(U)") if given, else
+        // the scheme of U
         interpolation<tensor>::New
         (
-            cloud.solution().interpolationSchemes().template get<word>
+            cloud.solution().interpolationSchemes().template getOrDefault<word>
             (
-                cloud.U().name()
+                cloud.gradU().name(),
+                cloud.solution().interpolationSchemes().template get<word>
+                (
+                    cloud.U().name()
+                )
             ),
             cloud.gradU()
         )
