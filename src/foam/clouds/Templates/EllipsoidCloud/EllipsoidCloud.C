@@ -8,6 +8,7 @@
 
 #include "EllipsoidCloud.H"
 #include "fvcGrad.H"
+#include "volPointInterpolation.H"
 #include "ipeCoreStatus.H"
 #include "ipe_quat.h"
 #include "ipe_random.h"
@@ -223,6 +224,43 @@ void Foam::EllipsoidCloud<CloudType>::selectModels()
 
 
 template<class CloudType>
+void Foam::EllipsoidCloud<CloudType>::syncPointInterpolation() const
+{
+    // OpenFOAM v1912's volPointInterpolation (used by cellPoint) marks a
+    // point as a boundary point only on the processors that hold one of its
+    // boundary faces, and synchronises the marks across processors only in
+    // debug mode (calcBoundaryAddressing). A wall point on a processor
+    // boundary whose wall faces all lie on the other processor then mixes
+    // boundary and cell weights: U there differs from serial beyond
+    // round-off, and so do the parcels passing it (bench/cloud/README.md).
+    // Built here, once, with the debug switch on, the weights are serial's.
+    if (!Pstream::parRun())
+    {
+        return;
+    }
+    const fvMesh& mesh = this->mesh();
+    if
+    (
+        mesh.thisDb().foundObject<volPointInterpolation>
+        (
+            volPointInterpolation::typeName
+        )
+    )
+    {
+        Info<< "ipe: volPointInterpolation was built before the cloud:"
+            << " cellPoint values at wall points on processor boundaries may"
+            << " differ from serial (set DebugSwitches { volPointInterpolation"
+            << " 1; } in system/controlDict to avoid it)" << nl << endl;
+        return;
+    }
+    const int debug0 = volPointInterpolation::debug;
+    volPointInterpolation::debug = 1;
+    volPointInterpolation::New(mesh);
+    volPointInterpolation::debug = debug0;
+}
+
+
+template<class CloudType>
 void Foam::EllipsoidCloud<CloudType>::readCounts()
 {
     const label nt = types_.size();
@@ -363,6 +401,7 @@ Foam::EllipsoidCloud<CloudType>::EllipsoidCloud
     if (this->solution().active())
     {
         checkSubModels();
+        syncPointInterpolation();
 
         if (interception_)
         {

@@ -211,6 +211,10 @@ private:
         //- Choose the model of the types set to auto
         void selectModels();
 
+        //- Build OpenFOAM's point interpolation with its boundary points
+        //  synchronised across processors (v1912 does it in debug mode only)
+        void syncPointInterpolation() const;
+
         //- Read the counts from the cloud's output properties (restart)
         void readCounts();
 
