@@ -17,7 +17,7 @@ stageParticles() {
             # split across the flow, x2 (one daughter per rank for 2), not in
             # slabs across x1 as the flow: the released particles travel as one
             # cloud, and slabs across x1 would keep one rank busy at a time
-            # (bench/cloud: speed-up about 1.5 with (1 2 1), 1.01 with (2 1 1))
+            # (bench/cloud: speed-up 1.4-1.6 with (1 2 1), none with (2 1 1))
             cp ../system/decomposeParDict system/
             sed -i -e "s/^numberOfSubdomains[[:space:]].*/numberOfSubdomains $nProcs;/" \
                 -e "s/^\([[:space:]]*n[[:space:]]\{1,\}\)(.*/\1(1 $nProcs 1);/" \
