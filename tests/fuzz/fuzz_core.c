@@ -48,8 +48,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
 /* ---------------------------------------------------------------- decoding the bytes */
 
-typedef struct
-{
+typedef struct {
     const uint8_t *p;
     size_t n;
 } fz;
@@ -138,11 +137,11 @@ static void finding(const char *what, int status, const char *msg)
     abort();
 }
 
-#define CHECK(cond, what, status, msg)                                                        \
-    do {                                                                                      \
-        if (!(cond)) {                                                                        \
-            finding(what, status, msg);                                                       \
-        }                                                                                     \
+#define CHECK(cond, what, status, msg)                                                             \
+    do {                                                                                           \
+        if (!(cond)) {                                                                             \
+            finding(what, status, msg);                                                            \
+        }                                                                                          \
     } while (0)
 
 static int finite_n(const double *v, int n)
@@ -211,9 +210,9 @@ static int params_invalid(const ipe_params *p)
         /* rho_s = rho_m + mass_ratio m_e / V_s must be >= 0 (checked by the core) */
         const double V = 4.0 / 3.0 * M_PI * a1 * a3 * a3, rs = 0.5 * p->d_s;
         const double Vs = 4.0 / 3.0 * M_PI * rs * rs * rs;
-        const double m_e =
-            p->inclusion == IPE_INCLUSION_FIXED_MASS ? p->rho_e * V / (1.0 + p->mass_ratio)
-                                                     : p->rho_e * V;
+        const double m_e = p->inclusion == IPE_INCLUSION_FIXED_MASS
+                               ? p->rho_e * V / (1.0 + p->mass_ratio)
+                               : p->rho_e * V;
         const double rho_m = m_e / V, rho_s = rho_m + p->mass_ratio * m_e / Vs;
         if (isfinite(rho_s) && rho_s < -1e-9 * rho_m) {
             return 1;
@@ -235,8 +234,8 @@ static int params_nice(const ipe_params *p)
         return 1;
     }
     const double a3 = p->d_eq / (2.0 * cbrt(p->lambda));
-    const double r = sqrt(p->r_s_b[0] * p->r_s_b[0] + p->r_s_b[1] * p->r_s_b[1] +
-                          p->r_s_b[2] * p->r_s_b[2]);
+    const double r =
+        sqrt(p->r_s_b[0] * p->r_s_b[0] + p->r_s_b[1] * p->r_s_b[1] + p->r_s_b[2] * p->r_s_b[2]);
     if (r + 0.5 * p->d_s > a3 || p->d_s < 1e-3 * a3) {
         return 0;
     }
@@ -381,8 +380,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     }
     msg[0] = '\0';
     const int fst = ipe_fluid_check(&f, msg, sizeof msg);
-    CHECK(fst == fluid_expect(&f), "P2 ipe_fluid_check status differs from its contract", fst,
-          msg);
+    CHECK(fst == fluid_expect(&f), "P2 ipe_fluid_check status differs from its contract", fst, msg);
     CHECK(fst == IPE_SUCCESS || msg[0] != '\0', "P2 fluid rejected without a message", fst, msg);
 
     /* state */
@@ -408,8 +406,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     const int sexp = state_expect(&s);
     CHECK(sexp == 99 ? (sst == IPE_SUCCESS || sst == IPE_EINVAL) : sst == sexp,
           "P2 ipe_state_check status differs from its contract", sst, msg);
-    CHECK(sst == IPE_SUCCESS || msg[0] != '\0', "P2 state rejected without a message", sst,
-          msg);
+    CHECK(sst == IPE_SUCCESS || msg[0] != '\0', "P2 state rejected without a message", sst, msg);
 
     /* single step */
     const uint8_t which = fz_byte(&in);
@@ -425,21 +422,19 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     ipe_error err;
     ipe_counters cnt = {0, 0, 0};
     const int pst = ipe_step_apply(t, &b, model, &f, h, &s, &out, &err, &cnt);
-    const int bad_args = !t || !(h > 0.0) || !isfinite(h) || (int)model < 0 ||
-                         (int)model >= IPE_N_MODELS;
+    const int bad_args =
+        !t || !(h > 0.0) || !isfinite(h) || (int)model < 0 || (int)model >= IPE_N_MODELS;
     if (bad_args) {
         CHECK(pst == IPE_EINVAL, "P3 invalid h, model or method not IPE_EINVAL", pst, "");
     } else if (model == IPE_MODEL_INERTIA_FREE && !t->inertia_free) {
         CHECK(pst == IPE_EMODEL, "P3 unsupported model not IPE_EMODEL", pst, "");
     }
     if (pst < 0) {
-        CHECK(memcmp(&out, &out_before, sizeof out) == 0, "P3 output written on failure", pst,
-              "");
+        CHECK(memcmp(&out, &out_before, sizeof out) == 0, "P3 output written on failure", pst, "");
     } else {
         CHECK(state_finite(&out), "P3 non-finite result with status >= 0", pst, "");
         if (valid_in) {
-            CHECK(fabs(qnorm(out.q) - 1.0) < 1e-9, "P3 quaternion left the unit sphere", pst,
-                  "");
+            CHECK(fabs(qnorm(out.q) - 1.0) < 1e-9, "P3 quaternion left the unit sphere", pst, "");
         }
     }
 
@@ -470,8 +465,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             CHECK(est == IPE_EINVAL, "P4 evolve_step: invalid h_left not IPE_EINVAL", est, "");
         }
         if (est < 0) {
-            CHECK(memcmp(&s1, &s1_before, sizeof s1) == 0, "P4 evolve_step: state changed on failure",
-                  est, "");
+            CHECK(memcmp(&s1, &s1_before, sizeof s1) == 0,
+                  "P4 evolve_step: state changed on failure", est, "");
         } else {
             CHECK(state_finite(&s1), "P4 evolve_step: non-finite state with status >= 0", est, "");
             CHECK(taken > 0.0 && taken <= dt, "P4 evolve_step: h_taken outside (0, h_left]", est,
@@ -480,13 +475,13 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 
         ipe_state s2 = s, s2_before = s;
         hh = hnext;
-        const int ast = ipe_evolve_apply(&c, &b, &f, dt, fz_byte(&in) < 128 ? &hh : NULL, &s2, &cnt);
+        const int ast =
+            ipe_evolve_apply(&c, &b, &f, dt, fz_byte(&in) < 128 ? &hh : NULL, &s2, &cnt);
         if (ast < 0) {
             CHECK(memcmp(&s2, &s2_before, sizeof s2) == 0,
                   "P4 evolve_apply: state changed on failure", ast, "");
         } else {
-            CHECK(state_finite(&s2), "P4 evolve_apply: non-finite state with status >= 0", ast,
-                  "");
+            CHECK(state_finite(&s2), "P4 evolve_apply: non-finite state with status >= 0", ast, "");
             if (valid_in) {
                 CHECK(fabs(qnorm(s2.q) - 1.0) < 1e-6, "P4 evolve_apply: quaternion drifted", ast,
                       "");
