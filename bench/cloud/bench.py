@@ -126,9 +126,10 @@ def types_csv(case):
         return list(csv.DictReader(f))
 
 
-def kinematic_case(work, spheres_case):
-    """OpenFOAM's kinematicCloud on the ipe spheres' mesh, field, positions and sizes."""
-    case = os.path.join(work, "runs", "kinematicCloud")
+def kinematic_case(work, spheres_case, name="kinematicCloud", max_co=None):
+    """OpenFOAM's kinematicCloud on the ipe spheres' mesh, field, positions and sizes
+    (and maxCo, unless max_co is given)."""
+    case = os.path.join(work, "runs", name)
     if os.path.isdir(case):
         shutil.rmtree(case)
     shutil.copytree(spheres_case, case, ignore=shutil.ignore_patterns(
@@ -148,6 +149,10 @@ def kinematic_case(work, spheres_case):
                    " fixedValueDistribution { value %s; } } }" % (t["name"], t["d_eq"]))
     text = open(os.path.join(HERE, "kinematicCloudProperties.template")).read()
     text = text.replace("@INJECTORS@\n", "\n".join(inj) + "\n").replace("@RHO@", rho.group(1))
+    if max_co:
+        text, n = re.subn(r"(?m)^(\s*maxCo\s+)[^;]+;", r"\g<1>%s;" % max_co, text, count=1)
+        if n != 1:
+            fail("no maxCo in kinematicCloudProperties.template")
     with open(os.path.join(case, "constant", "kinematicCloudProperties"), "w") as f:
         f.write(text)
     cd = os.path.join(case, "system", "controlDict")
@@ -253,15 +258,20 @@ def stage_cost(work, flow, out, positions):
         ("ipe spheres", "spheres", "()", True, {}),
         ("ipe fibres", "fibres", "(0)", False, {}),
         ("ipe fibres + inclusion", "fibresInclusion", "(0.05)", False, {}),
+        ("ipe fibres, maxCo 1", "fibresMaxCo1", "(0)", False, {"maxCo": "1"}),
     ]
     cases = []
     for label, name, mr, sph, integ in variants:
         pd = particle_dict(work, name, positions, mr, sph)
         cases.append((label, ipe_case(work, flow, name, pd, integ)))
     kin = kinematic_case(work, cases[0][1])
-    header = ["cloud", "parcels", "deposited", "loop CPU [s]", "parcel-steps",
+    kin1 = kinematic_case(work, cases[0][1], "kinematicCloudMaxCo1", "1")
+    header = ["cloud", "maxCo", "parcels", "deposited", "loop CPU [s]", "parcel-steps",
               "us/parcel-step", "ratio", "sub-steps/parcel-step"]
-    every = [("OpenFOAM kinematicCloud", kin)] + cases
+    # the same maxCo (0.3, the tutorial's) for both clouds; then both at maxCo 1, where
+    # ipe's DE error is unchanged (accuracy stage), the ratio to kinematicCloud at maxCo 1
+    every = ([("OpenFOAM kinematicCloud", kin)] + cases[:3]
+             + [("OpenFOAM kinematicCloud, maxCo 1", kin1)] + cases[3:])
     counts = {}
 
     def timer_for(label, kinematic):
@@ -273,7 +283,7 @@ def stage_cost(work, flow, out, positions):
 
     jobs = []
     for label, case in every:
-        kinematic = case == kin
+        kinematic = case in (kin, kin1)
         cmd = (["icoUncoupledKinematicParcelFoam", "-cloud", "kinematicCloud"] if kinematic
                else ["ipeParcelFoam"])
         jobs.append((label, case, cmd, timer_for(label, kinematic)))
@@ -282,7 +292,7 @@ def stage_cost(work, flow, out, positions):
     rows = []
     base = None
     for label, case in every:
-        kinematic = case == kin
+        kinematic = case in (kin, kin1)
         cpu, steps, sub = best[label]
         n = len(types_csv(case)) * positions
         if kinematic:
@@ -292,10 +302,11 @@ def stage_cost(work, flow, out, positions):
         else:
             dep = sum(len(v) for v in deposits(case).values())
         us = 1e6 * cpu / steps
-        if base is None:
-            base = us
-        rows.append([label, n, dep, "%.2f" % cpu, steps, "%.3f" % us, "%.2f" % (us / base),
-                     "-" if kinematic else "%.2f" % (sub / steps)])
+        if kinematic:
+            base = us  # each group's ratio is to the kinematicCloud above it
+        max_co = "1" if case in (kin1, cases[3][1]) else "0.3"
+        rows.append([label.split(",")[0], max_co, n, dep, "%.2f" % cpu, steps, "%.3f" % us,
+                     "%.2f" % (us / base), "-" if kinematic else "%.2f" % (sub / steps)])
     write_csv(os.path.join(out, "cost.csv"), header, rows)
     table("Cost per parcel-step, %d positions x 9 Stokes numbers, serial, fastest of %d:"
           % (positions, REPEATS), header, rows)
