@@ -114,6 +114,9 @@ def ipe_case(work, flow, name, pdict, integration=None):
     text = open(props).read()
     for key, value in (integration or {}).items():
         text, n = re.subn(r"(?m)^(\s*%s\s+)[^;]+;" % key, r"\g<1>%s;" % value, text, count=1)
+        if n != 1 and key == "autoModelTolerance":  # an optional entry of the ipe dictionary
+            text, n = re.subn(r"(?m)^(\s*interception\s+\w+;)", r"\g<1>\n    %s %s;" % (key, value),
+                              text, count=1)
         if n != 1:
             fail("no entry %s in %s" % (key, props))
     with open(props, "w") as f:
@@ -431,6 +434,7 @@ def stage_accuracy(work, flow, out, positions):
     runs += [("decoupled rtol 1e-2", {"model": "decoupled"}),
              ("inertiaFree rtol 1e-2", {"model": "inertiaFree", "method": "dopri5"}),
              ("auto rtol 1e-2", {"model": "auto"}),
+             ("auto tolerance 1 rtol 1e-2", {"model": "auto", "autoModelTolerance": "1"}),
              ("maxCo 0.6 rtol 1e-2", {"maxCo": "0.6"}),
              ("maxCo 1 rtol 1e-2", {"maxCo": "1"})]
     d_tube = float(subprocess.run(
@@ -454,10 +458,11 @@ def stage_accuracy(work, flow, out, positions):
     for label, case, _, _ in cases:
         log = open(os.path.join(case, "log.run")).read()
         _, _, sub = cloud_log(os.path.join(case, "log.run"), False)
-        models = sorted(set(re.findall(r"\): model (\w+)", log)))
+        chosen = re.findall(r"\): model (\w+)", log)
+        models = ["%d %s" % (chosen.count(m), m) for m in sorted(set(chosen))]
         e_de, e_x = errors(ref, case, d_tube, len(types_csv(case))) if case != ref else (0, 0)
         rows.append([label, "%.2f" % best[label], sub, "%.4f" % e_de, "%.4f" % e_x,
-                     "+".join(models) or "-"])
+                     " + ".join(models) or "-"])
     write_csv(os.path.join(out, "accuracy.csv"), header, rows)
     table("Accuracy against cost, quick study (36 types x %d positions), serial, fastest of "
           "%d; errors against the reference (largest over the types):" % (positions, REPEATS_LONG),

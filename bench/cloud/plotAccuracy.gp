@@ -29,8 +29,10 @@ do for [c in "4 5"] {
             with points pt 5 ps 1.4 lc rgb '#2ca02c' title 'decoupled (no C-G coupling)', \
          '' every ::2 using (is("inertiaFree") ? $2 : NaN):(lo(column(col))) \
             with points pt 9 ps 1.6 lc rgb '#d62728' title 'inertia-free (dopri5)', \
-         '' every ::2 using (is("auto") ? $2 : NaN):(lo(column(col))) \
-            with points pt 6 ps 2.0 lw 2 lc rgb '#ff7f0e' title 'model auto', \
+         '' every ::2 using (is("auto rtol") ? $2 : NaN):(lo(column(col))) \
+            with points pt 6 ps 2.0 lw 2 lc rgb '#ff7f0e' title 'model auto (tolerance 0.01)', \
+         '' every ::2 using (is("auto tolerance") ? $2 : NaN):(lo(column(col))) \
+            with points pt 4 ps 1.8 lw 2 lc rgb '#8c564b' title 'model auto, tolerance 1', \
          '' every ::2 using (is("maxCo") ? $2 : NaN):(lo(column(col))) \
             with linespoints pt 13 ps 1.4 lc rgb '#9467bd' title 'maxCo 0.6, 1 (rtol 1e-2; others 0.3)', \
          '' every ::2 using (is("maxCo") ? $2 : NaN):(lo(column(col))):(substr(strcol(1), 1, strstrt(strcol(1), " rtol") - 1)) \
