@@ -432,7 +432,8 @@ def stage_accuracy(work, flow, out, positions):
     runs = [("reference", {"rtol": "1e-4"})]
     runs += [("etd2 rtol %s" % r, {"rtol": r}) for r in ("1e-1", "3e-2", "1e-2", "3e-3", "1e-3")]
     runs += [("decoupled rtol 1e-2", {"model": "decoupled"}),
-             ("inertiaFree rtol 1e-2", {"model": "inertiaFree", "method": "dopri5"}),
+             ("inertiaFree rtol 1e-2", {"model": "inertiaFree", "method": "heun2"}),
+             ("inertiaFree dopri5 rtol 1e-2", {"model": "inertiaFree", "method": "dopri5"}),
              ("auto rtol 1e-2", {"model": "auto"}),
              ("auto tolerance 1 rtol 1e-2", {"model": "auto", "autoModelTolerance": "1"}),
              ("maxCo 0.6 rtol 1e-2", {"maxCo": "0.6"}),

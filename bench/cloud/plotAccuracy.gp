@@ -27,8 +27,10 @@ do for [c in "4 5"] {
             with labels left offset 0.8,0.5 font ',8' notitle, \
          '' every ::2 using (is("decoupled") ? $2 : NaN):(lo(column(col))) \
             with points pt 5 ps 1.4 lc rgb '#2ca02c' title 'decoupled (no C-G coupling)', \
-         '' every ::2 using (is("inertiaFree") ? $2 : NaN):(lo(column(col))) \
-            with points pt 9 ps 1.6 lc rgb '#d62728' title 'inertia-free (dopri5)', \
+         '' every ::2 using (is("inertiaFree rtol") ? $2 : NaN):(lo(column(col))) \
+            with points pt 9 ps 1.6 lc rgb '#d62728' title 'inertia-free (heun2)', \
+         '' every ::2 using (is("inertiaFree dopri5") ? $2 : NaN):(lo(column(col))) \
+            with points pt 8 ps 1.6 lc rgb '#d62728' title 'inertia-free (dopri5)', \
          '' every ::2 using (is("auto rtol") ? $2 : NaN):(lo(column(col))) \
             with points pt 6 ps 2.0 lw 2 lc rgb '#ff7f0e' title 'model auto (tolerance 0.01)', \
          '' every ::2 using (is("auto tolerance") ? $2 : NaN):(lo(column(col))) \

@@ -19,6 +19,8 @@ const ipe_step_type *ipe_step_type_at(int i)
             return ipe_step_dopri5;
         case 2:
             return ipe_step_rk4;
+        case 3:
+            return ipe_step_heun2;
         default:
             return NULL;
     }

@@ -19,6 +19,9 @@
  *                    second order; orientation advanced by an exact unit-quaternion
  *                    rotation. Stable for any h, tends to the inertia-free solution for
  *                    h >> tau_max; the estimate is the ETD1-ETD2 difference.
+ *   ipe_step_heun2   explicit Heun, order 2, Euler embedded (2 right-hand sides per step):
+ *                    the inertia-free model's integrator in a cloud, whose steps the
+ *                    tracking bounds anyway.
  */
 #ifndef IPE_STEP_H
 #define IPE_STEP_H
@@ -62,6 +65,7 @@ typedef struct {
 extern const ipe_step_type *const ipe_step_rk4;
 extern const ipe_step_type *const ipe_step_dopri5;
 extern const ipe_step_type *const ipe_step_etd2;
+extern const ipe_step_type *const ipe_step_heun2;
 
 /* The i-th method for i = 0, 1, ...; NULL past the last one. */
 const ipe_step_type *ipe_step_type_at(int i);

@@ -183,6 +183,47 @@ static void test_order_etd2(void **state)
     assert_true(p > 1.8 && p < 2.3);
 }
 
+/* heun2 on the inertia-free model (its use in clouds): observed order 2 on the CASES B
+ * particle turning heavy end down in still air, against itself at h, h/2, h/4, and its error
+ * estimate (Euler - Heun) falls as h^2 per step. */
+static void test_order_heun2_inertia_free(void **state)
+{
+    (void)state;
+    const ipe_body b = make_body(problem_settling_params(1.25));
+    const ipe_fluid f = problem_still_air();
+    const double T = 2.0;
+    ipe_state y[3];
+    for (int k = 0; k < 3; ++k) {
+        const int n = 50 << k;
+        y[k] = at_rest(-M_PI / 4, 0.0, 0.0);
+        assert_int_equal(ipe_dynamics_inertia_free(&b, &f, y[k].x, y[k].q, y[k].v, y[k].w),
+                         IPE_SUCCESS);
+        assert_int_equal(run_fixed(ipe_step_heun2, &b, IPE_MODEL_INERTIA_FREE, &f, T / n, n, &y[k]),
+                         IPE_SUCCESS);
+    }
+    double d1 = 0.0, d2 = 0.0;
+    for (int i = 0; i < 4; ++i) {
+        d1 += pow(y[0].q[i] - y[1].q[i], 2);
+        d2 += pow(y[1].q[i] - y[2].q[i], 2);
+    }
+    const double p = log2(sqrt(d1 / d2));
+    print_message("heun2 (inertia-free) observed order %.3f\n", p);
+    assert_true(p > 1.8 && p < 2.3);
+    /* the estimate of one step at h and h/2 */
+    ipe_state s = at_rest(-M_PI / 4, 0.0, 0.0), out;
+    assert_int_equal(ipe_dynamics_inertia_free(&b, &f, s.x, s.q, s.v, s.w), IPE_SUCCESS);
+    ipe_error e1, e2;
+    assert_int_equal(
+        ipe_step_apply(ipe_step_heun2, &b, IPE_MODEL_INERTIA_FREE, &f, 0.02, &s, &out, &e1, NULL),
+        IPE_SUCCESS);
+    assert_int_equal(
+        ipe_step_apply(ipe_step_heun2, &b, IPE_MODEL_INERTIA_FREE, &f, 0.01, &s, &out, &e2, NULL),
+        IPE_SUCCESS);
+    const double r = sqrt(ipe_dot3(e1.th, e1.th) / ipe_dot3(e2.th, e2.th));
+    print_message("heun2 error estimate ratio for h / (h/2): %.3f\n", r);
+    assert_true(r > 3.5 && r < 4.5);
+}
+
 /* The stiff limit (MODEL §5): with h >> tau_max etd2 follows the inertia-free motion. The
  * CASES B inhomogeneous particle turning heavy end down in still air, 10 s in steps of
  * ~6000 tau_max, against the inertia-free model integrated tightly by dopri5: the long-axis
@@ -245,7 +286,7 @@ static void test_step_errors(void **state)
     assert_ptr_equal(t, ipe_step_etd2);
     assert_int_equal(ipe_step_from_name("rk45", &t, msg, sizeof msg), IPE_EINVAL);
     assert_non_null(strstr(msg, "rk45"));
-    assert_non_null(strstr(msg, "etd2, dopri5, rk4"));
+    assert_non_null(strstr(msg, "etd2, dopri5, rk4, heun2"));
 }
 
 int main(void)
@@ -256,6 +297,7 @@ int main(void)
         cmocka_unit_test(test_order_rk4),
         cmocka_unit_test(test_order_dopri5),
         cmocka_unit_test(test_order_etd2),
+        cmocka_unit_test(test_order_heun2_inertia_free),
         cmocka_unit_test(test_etd2_stiff_limit_is_inertia_free),
         cmocka_unit_test(test_step_errors),
     };

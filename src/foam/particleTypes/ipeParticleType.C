@@ -154,12 +154,14 @@ Foam::ipeParticleType::ipeParticleType
         }
         ipeCheckIO(mm, msg, integrationDict, "model");
     }
+    // Defaults: etd2, and for the inertia-free model heun2 (2 right-hand
+    // sides per step: in a cloud the tracking bounds the sub-step anyway)
     const word method
     (
         integrationDict.getOrDefault<word>
         (
             "method",
-            control_.model == IPE_MODEL_INERTIA_FREE ? "dopri5" : "etd2"
+            control_.model == IPE_MODEL_INERTIA_FREE ? "heun2" : "etd2"
         )
     );
     const int sm =
@@ -187,7 +189,7 @@ void Foam::ipeParticleType::setModel(const ipe_model model)
     control_.model = model;
     if (model == IPE_MODEL_INERTIA_FREE && control_.step && !control_.step->inertia_free)
     {
-        control_.step = ipe_step_dopri5; // etd2 needs the inertial model
+        control_.step = ipe_step_heun2; // etd2 needs the inertial model
     }
 }
 
