@@ -129,9 +129,9 @@ def types_csv(case):
         return list(csv.DictReader(f))
 
 
-def kinematic_case(work, spheres_case, name="kinematicCloud", max_co=None):
-    """OpenFOAM's kinematicCloud on the ipe spheres' mesh, field, positions and sizes
-    (and maxCo, unless max_co is given)."""
+def kinematic_case(work, spheres_case, name, max_co):
+    """OpenFOAM's kinematicCloud on the ipe spheres' mesh, field, positions and sizes, at
+    the given maxCo."""
     case = os.path.join(work, "runs", name)
     if os.path.isdir(case):
         shutil.rmtree(case)
@@ -152,10 +152,9 @@ def kinematic_case(work, spheres_case, name="kinematicCloud", max_co=None):
                    " fixedValueDistribution { value %s; } } }" % (t["name"], t["d_eq"]))
     text = open(os.path.join(HERE, "kinematicCloudProperties.template")).read()
     text = text.replace("@INJECTORS@\n", "\n".join(inj) + "\n").replace("@RHO@", rho.group(1))
-    if max_co:
-        text, n = re.subn(r"(?m)^(\s*maxCo\s+)[^;]+;", r"\g<1>%s;" % max_co, text, count=1)
-        if n != 1:
-            fail("no maxCo in kinematicCloudProperties.template")
+    text, n = re.subn(r"(?m)^(\s*maxCo\s+)[^;]+;", r"\g<1>%s;" % max_co, text, count=1)
+    if n != 1:
+        fail("no maxCo in kinematicCloudProperties.template")
     with open(os.path.join(case, "constant", "kinematicCloudProperties"), "w") as f:
         f.write(text)
     cd = os.path.join(case, "system", "controlDict")
@@ -221,16 +220,22 @@ def last_time(case):
     return max(times, key=float)
 
 
-def deposits(case):
-    """{ptype: (injected, [contact points of the deposits])} from the last time."""
+def deposited(case):
+    """{(ptype, release position): (patch, contact)} of the deposited parcels, from the
+    last written time (deposited parcels stay in the cloud, inactive)."""
     d = os.path.join(case, last_time(case), "lagrangian", "ipeCloud")
-    ptype = [int(x[0]) for x in read_field(os.path.join(d, "ptype"))]
-    fate = [int(x[0]) for x in read_field(os.path.join(d, "fate"))]
-    contact = read_field(os.path.join(d, "contact"))
+    f = {k: read_field(os.path.join(d, k)) for k in ("ptype", "x0", "fate", "depositPatch",
+                                                      "contact")}
+    return {(int(f["ptype"][i][0]),) + tuple(f["x0"][i]):
+            (int(f["depositPatch"][i][0]), f["contact"][i])
+            for i in range(len(f["ptype"])) if int(f["fate"][i][0]) in (1, 2)}
+
+
+def deposits(case):
+    """{ptype: [contact points of its deposits]}."""
     out = {}
-    for p, f, c in zip(ptype, fate, contact):
-        if f in (1, 2):
-            out.setdefault(p, []).append(c)
+    for key, (_, contact) in deposited(case).items():
+        out.setdefault(key[0], []).append(contact)
     return out
 
 
@@ -258,17 +263,19 @@ def write_csv(path, header, rows):
 
 def stage_cost(work, flow, out, positions):
     variants = [
-        ("ipe spheres", "spheres", "()", True, {}),
-        ("ipe fibres", "fibres", "(0)", False, {}),
-        ("ipe fibres + inclusion", "fibresInclusion", "(0.05)", False, {}),
-        ("ipe fibres, maxCo 1", "fibresMaxCo1", "(0)", False, {"maxCo": "1"}),
+        ("ipe spheres", "spheres", "()", True, "0.3"),
+        ("ipe fibres", "fibres", "(0)", False, "0.3"),
+        ("ipe fibres + inclusion", "fibresInclusion", "(0.05)", False, "0.3"),
+        ("ipe fibres, maxCo 1", "fibresMaxCo1", "(0)", False, "1"),
     ]
     cases = []
-    for label, name, mr, sph, integ in variants:
+    for label, name, mr, sph, max_co in variants:
         pd = particle_dict(work, name, positions, mr, sph)
-        cases.append((label, ipe_case(work, flow, name, pd, integ)))
-    kin = kinematic_case(work, cases[0][1])
+        cases.append((label, ipe_case(work, flow, name, pd, {"maxCo": max_co})))
+    kin = kinematic_case(work, cases[0][1], "kinematicCloud", "0.3")
     kin1 = kinematic_case(work, cases[0][1], "kinematicCloudMaxCo1", "1")
+    max_cos = {case: v[4] for (_, case), v in zip(cases, variants)}
+    max_cos.update({kin: "0.3", kin1: "1"})
     header = ["cloud", "maxCo", "parcels", "deposited", "loop CPU [s]", "parcel-steps",
               "us/parcel-step", "ratio", "sub-steps/parcel-step"]
     # the same maxCo (0.3, the tutorial's) for both clouds; then both at maxCo 1, where
@@ -307,8 +314,7 @@ def stage_cost(work, flow, out, positions):
         us = 1e6 * cpu / steps
         if kinematic:
             base = us  # each group's ratio is to the kinematicCloud above it
-        max_co = "1" if case in (kin1, cases[3][1]) else "0.3"
-        rows.append([label.split(",")[0], max_co, n, dep, "%.2f" % cpu, steps, "%.3f" % us,
+        rows.append([label.split(",")[0], max_cos[case], n, dep, "%.2f" % cpu, steps, "%.3f" % us,
                      "%.2f" % (us / base), "-" if kinematic else "%.2f" % (sub / steps)])
     write_csv(os.path.join(out, "cost.csv"), header, rows)
     table("Cost per parcel-step, %d positions x 9 Stokes numbers, serial, fastest of %d:"
@@ -328,16 +334,6 @@ def decompose(case, n, method, dirs):
                 " object decomposeParDict; }\nnumberOfSubdomains %d;\nmethod %s;\n"
                 "coeffs { n (%s); }\n" % (n, method, dirs))
     run(["decomposePar", "-force"], case, "log.decomposePar")
-
-
-def deposited(case):
-    """{(ptype, release position): (patch, contact)} of the deposited parcels."""
-    d = os.path.join(case, last_time(case), "lagrangian", "ipeCloud")
-    f = {k: read_field(os.path.join(d, k)) for k in ("ptype", "x0", "fate", "depositPatch",
-                                                      "contact")}
-    return {(int(f["ptype"][i][0]),) + tuple(f["x0"][i]):
-            (int(f["depositPatch"][i][0]), f["contact"][i])
-            for i in range(len(f["ptype"])) if int(f["fate"][i][0]) in (1, 2)}
 
 
 def stage_scaling(work, flow, out, positions, npmax):

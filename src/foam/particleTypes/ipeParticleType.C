@@ -187,7 +187,7 @@ Foam::ipeParticleType::ipeParticleType
 void Foam::ipeParticleType::setModel(const ipe_model model)
 {
     control_.model = model;
-    if (model == IPE_MODEL_INERTIA_FREE && control_.step && !control_.step->inertia_free)
+    if (model == IPE_MODEL_INERTIA_FREE && !control_.step->inertia_free)
     {
         control_.step = ipe_step_heun2; // etd2 needs the inertial model
     }

@@ -119,8 +119,7 @@ void Foam::EllipsoidCloud<CloudType>::readSettings()
             << Foam::sqrt(sqr(b.rC_b[0]) + sqr(b.rC_b[1]) + sqr(b.rC_b[2]))
             << " m, model "
             << (autoModel_ ? "auto" : ipe_model_name(t.control().model))
-            << ", method "
-            << (t.control().step ? t.control().step->name : "dopri5")
+            << ", method " << t.control().step->name
             << ", rtol " << t.control().rtol << nl;
     }
     Info<< "    releaseEveryType " << releaseEveryType_
