@@ -27,7 +27,7 @@ $(LIB): $(OBJ)
 	@rm -f $@
 	$(AR) rcs $@ $^
 
-$(BUILD)/obj/%.o: %.c $(wildcard *.h) | $(BUILD)/obj
+$(BUILD)/obj/%.o: %.c $(wildcard *.h) Makefile | $(BUILD)/obj
 	$(CC) $(CFLAGS_ALL) -c $< -o $@
 
 $(BUILD)/obj:
