@@ -104,6 +104,7 @@ int main(int argc, char *argv[])
             runTime.writeAndEnd();
             // KinematicCloud writes its output properties (injection state,
             // ipe's counts) only at write times it saw in postEvolve
+            cloud.writeCounts();
             cloud.outputProperties().writeObject
             (
                 IOstream::ASCII,

@@ -728,7 +728,12 @@ void Foam::EllipsoidCloud<CloudType>::info()
     Info<< "        integrator: " << work[0] << " sub-steps, " << work[1]
         << " rhs evaluations, " << work[2] << " rejections" << nl;
 
-    writeCounts();
+    // Only when they are written: building the dictionaries every step cost
+    // as much as the rest of this accounting
+    if (this->db().time().writeTime())
+    {
+        writeCounts();
+    }
 }
 
 

@@ -221,9 +221,6 @@ private:
         //- Global totals of the counts
         labelList total(const labelList& base, const labelList& local) const;
 
-        //- Store the counts in the output properties (written with them)
-        void writeCounts();
-
         //- No copy assignment
         void operator=(const EllipsoidCloud&) = delete;
 
@@ -322,8 +319,14 @@ public:
                 typename parcelType::trackingData& td
             );
 
-            //- Print the cloud information and check the accounting
+            //- Print the cloud information and check the accounting; at
+            //  write times also store the counts (writeCounts)
             void info();
+
+            //- Store the counts in the output properties, which
+            //  KinematicCloud writes at write times (a solver writing them at
+            //  another time calls this first)
+            void writeCounts();
 
             //- Number of parcels in flight (all processors)
             label nInFlight() const;

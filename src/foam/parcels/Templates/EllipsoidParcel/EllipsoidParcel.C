@@ -316,7 +316,7 @@ bool Foam::EllipsoidParcel<ParcelType>::move
         const scalar hLeft = speed*tLeft > maxCo*l ? maxCo*l/speed : tLeft;
 
         ipe_state s;
-        getState(s);
+        getState(x, s);
         double h = hNext_;
         double taken = 0;
         const int status = ipe_evolve_step

@@ -160,9 +160,9 @@ protected:
 
     // Protected Member Functions
 
-        //- The C core's state of this parcel (position from the tracking)
+        //- The C core's state of this parcel at its position x
         template<class StateType>
-        inline void getState(StateType& s) const;
+        inline void getState(const vector& x, StateType& s) const;
 
         //- Track the pending displacement through the mesh
         template<class TrackCloudType>

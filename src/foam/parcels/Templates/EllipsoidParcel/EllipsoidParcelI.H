@@ -135,9 +135,12 @@ inline Foam::vector Foam::EllipsoidParcel<ParcelType>::axis() const
 
 template<class ParcelType>
 template<class StateType>
-inline void Foam::EllipsoidParcel<ParcelType>::getState(StateType& s) const
+inline void Foam::EllipsoidParcel<ParcelType>::getState
+(
+    const vector& x,
+    StateType& s
+) const
 {
-    const vector x(this->position());
     for (direction i = 0; i < 3; ++i)
     {
         s.x[i] = x[i];
