@@ -4,18 +4,25 @@
 Usage: bench.py WORK OUT STAGES POSITIONS NPMAX
     WORK       working directory (the flow case WORK/flow is made once and reused)
     OUT        directory of the results
-    STAGES     comma-separated: cost, scaling, accuracy
+    STAGES     comma-separated: cost, instructions, scaling, accuracy
     POSITIONS  release positions per particle type (ipeSeedPatch on the inlet)
     NPMAX      the largest rank count of the scaling stage (oversubscribed above
                the machine's cores: equivalence only, not speed)
 
 Stages (every number from this run, on this machine):
   cost      OpenFOAM's kinematicCloud (spheres, sphereDrag + gravity, stick
-            walls, icoUncoupledKinematicParcelFoam) next to ipe spheres,
-            homogeneous fibres and fibres with an inclusion: the same frozen
-            field, release positions, sizes (9 Stokes numbers) and time step.
-            Wall time, CPU time, parcel-steps (parcels in flight summed over
-            the flow steps), cost per parcel-step, ratio to kinematicCloud.
+            walls, icoUncoupledKinematicParcelFoam; U integrated by Euler and
+            by analytical) next to ipe spheres, homogeneous fibres and fibres
+            with an inclusion: the same frozen field, release positions, sizes
+            (9 Stokes numbers) and time step, at maxCo 0.3 and 1. Wall time,
+            CPU time, parcel-steps (parcels in flight summed over the flow
+            steps), cost per parcel-step, ratios to kinematicCloud, and each
+            run's answer against the same cloud converged (maxCo 0.05, ipe also
+            rtol 1e-4): the parcels whose fate differs, and the median and 90th
+            percentile of the distance between their contact points, by D.
+  instructions  the clouds of cost at maxCo 0.3 under callgrind, on 30
+            positions: instructions per parcel-step, exact and repeatable
+            where times on a shared machine are not.
   scaling   the tutorial's quick study (36 types) serial and on 2..NPMAX ranks
             with several decompositions: speed-up, efficiency, and the sorted
             deposition and escape records against the serial run.
@@ -25,7 +32,7 @@ Stages (every number from this run, on this machine):
             (rtol 1e-4, maxCo 0.3): the largest error over the types of the
             deposition efficiency and of the mean deposition position (by the
             tube diameter D), against CPU time.
-Writes OUT/{cost,scaling,accuracy}.csv, machine.txt and prints the
+Writes OUT/{cost,instructions,scaling,accuracy}.csv, machine.txt and prints the
 tables (the README's performance section shows them).
 """
 import csv
@@ -47,6 +54,7 @@ SETUP = os.path.join(TUTORIAL, "particles", "setup.py")
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPEATS = 3  # runs of each cost case; the fastest counts
 REPEATS_LONG = 2  # the same for the longer runs of the scaling and accuracy stages
+INSTRUCTION_POSITIONS = 30  # callgrind runs some 50 times slower
 
 
 def fail(msg):
@@ -129,9 +137,9 @@ def types_csv(case):
         return list(csv.DictReader(f))
 
 
-def kinematic_case(work, spheres_case, name, max_co):
+def kinematic_case(work, spheres_case, name, max_co, scheme="Euler"):
     """OpenFOAM's kinematicCloud on the ipe spheres' mesh, field, positions and sizes, at
-    the given maxCo."""
+    the given maxCo, with the given integration scheme of U (Euler or analytical)."""
     case = os.path.join(work, "runs", name)
     if os.path.isdir(case):
         shutil.rmtree(case)
@@ -155,6 +163,9 @@ def kinematic_case(work, spheres_case, name, max_co):
     text, n = re.subn(r"(?m)^(\s*maxCo\s+)[^;]+;", r"\g<1>%s;" % max_co, text, count=1)
     if n != 1:
         fail("no maxCo in kinematicCloudProperties.template")
+    text, n = re.subn(r"(?m)^(\s*U\s+)Euler;", r"\g<1>%s;" % scheme, text, count=1)
+    if n != 1:
+        fail("no integration scheme of U in kinematicCloudProperties.template")
     with open(os.path.join(case, "constant", "kinematicCloudProperties"), "w") as f:
         f.write(text)
     cd = os.path.join(case, "system", "controlDict")
@@ -165,21 +176,22 @@ def kinematic_case(work, spheres_case, name, max_co):
     return case
 
 
-def cloud_log(log, kinematic):
-    """The time loop of a cloud run, from its log: (CPU s, parcel-steps, sub-steps).
+def flow_steps(log, kinematic):
+    """The flow steps of a cloud run, from its log: [(time, in flight, ExecutionTime,
+    sub-steps so far)] and the index of the first step after the first that ends with
+    none in flight (the last one if none does).
 
-    Per flow step: the parcels in flight at its end (kinematicCloud: current
-    parcels minus the stuck ones, which stay in the cloud, inactive; ipe: its
-    accounting block) and the solver's ExecutionTime. Counted from the end of
-    the first step (set-up and injection excluded) to the first step that ends
-    with none in flight: parcel-steps = the parcels in flight at the start of
-    each of those steps, CPU = the ExecutionTime between them (both clouds'
-    solvers print it every step; 0.01 s resolution)."""
-    steps = []  # (in flight, ExecutionTime, sub-steps so far)
+    In flight at the end of a step: kinematicCloud, its current parcels minus the stuck
+    ones, which stay in the cloud, inactive; ipe, its accounting block. Both clouds'
+    solvers print ExecutionTime every step (0.01 s resolution)."""
+    steps = []
+    t = None
     current = stuck = sub = 0
     inflight = None
     for line in open(log):
-        if line.startswith("Time = "):
+        m = re.match(r"^Time = (\S+)", line)
+        if m:
+            t = m.group(1)
             current = stuck = 0
             inflight = None
         m = re.match(r"\s+Current number of parcels\s+=\s+(\d+)", line)
@@ -199,12 +211,25 @@ def cloud_log(log, kinematic):
         m = re.match(r"^ExecutionTime = (\S+) s", line)
         if m:
             n = current - stuck if kinematic else inflight
-            steps.append((n, float(m.group(1)), sub))
+            steps.append((t, n, float(m.group(1)), sub))
     if len(steps) < 2:
         fail("%s: fewer than two time steps" % log)
-    last = next((k for k, st in enumerate(steps) if k > 0 and st[0] == 0), len(steps) - 1)
-    parcel_steps = sum(st[0] for st in steps[:last])
-    return steps[last][1] - steps[0][1], parcel_steps, steps[last][2] - steps[0][2]
+    last = next((k for k, st in enumerate(steps) if k > 0 and st[1] == 0), len(steps) - 1)
+    return steps, last
+
+
+def cloud_log(log, kinematic):
+    """The time loop of a cloud run, from its log: (CPU s, parcel-steps, sub-steps),
+    counted from the end of the first step (set-up and injection excluded) to the end of
+    the step before the first that ends with none in flight: parcel-steps = the parcels
+    in flight at the start of each of those steps, CPU = the ExecutionTime between them.
+    The last step is left out because ipeParcelFoam writes every field there (it stops)
+    while kinematicCloud's solver runs on to its end time: counting it would charge ipe
+    alone with one complete write (0.15 s, 6 % of the fibres' loop)."""
+    steps, last = flow_steps(log, kinematic)
+    end = max(last - 1, 1)
+    parcel_steps = sum(st[1] for st in steps[:end])
+    return steps[end][2] - steps[0][2], parcel_steps, steps[end][3] - steps[0][3]
 
 
 def loop_wall(log):
@@ -229,6 +254,38 @@ def deposited(case):
     return {(int(f["ptype"][i][0]),) + tuple(f["x0"][i]):
             (int(f["depositPatch"][i][0]), f["contact"][i])
             for i in range(len(f["ptype"])) if int(f["fate"][i][0]) in (1, 2)}
+
+
+def kinematic_deposited(case):
+    """{origId: contact} of kinematicCloud's stuck parcels (they stay in the cloud,
+    inactive, where they touched), from the last written time."""
+    d = os.path.join(case, last_time(case), "lagrangian", "kinematicCloud")
+    active = read_field(os.path.join(d, "active"))
+    orig = read_field(os.path.join(d, "origId"))
+    # the legacy positions file: "(x y z) cell" per parcel
+    pts = re.findall(r"^\(([^ ()]+) ([^ ()]+) ([^ ()]+)\) -?\d+",
+                     open(os.path.join(d, "positions")).read(), re.M)
+    if not len(pts) == len(active) == len(orig):
+        fail("%s: positions, active and origId differ in length" % d)
+    return {int(orig[i][0]): tuple(float(v) for v in pts[i])
+            for i in range(len(active)) if int(active[i][0]) == 0}
+
+
+def agreement(ref, case, n, d_tube):
+    """A run's answer against its own converged reference, parcel by parcel: the fraction of
+    the n parcels deposited in one run and not in the other, and the median and 90th
+    percentile of the distance between the two contact points of the others, by D."""
+    flips = len(set(ref) ^ set(case)) / n
+    dist = sorted(math.dist(ref[k], case[k]) / d_tube for k in set(ref) & set(case))
+    if not dist:
+        return flips, float("nan"), float("nan")
+    return flips, dist[len(dist) // 2], dist[min(len(dist) - 1, int(0.9 * len(dist)))]
+
+
+def tube_diameter(flow):
+    return float(subprocess.run(
+        ["foamDictionary", "-entry", "D", "-value", os.path.join(flow, "system", "geometryDict")],
+        capture_output=True, text=True, check=True).stdout)
 
 
 def deposits(case):
@@ -266,66 +323,157 @@ def stage_cost(work, flow, out, positions):
         ("ipe spheres", "spheres", "()", True, "0.3"),
         ("ipe fibres", "fibres", "(0)", False, "0.3"),
         ("ipe fibres + inclusion", "fibresInclusion", "(0.05)", False, "0.3"),
-        ("ipe fibres, maxCo 1", "fibresMaxCo1", "(0)", False, "1"),
+        ("ipe fibres", "fibresMaxCo1", "(0)", False, "1"),
     ]
-    cases = []
+    max_cos, schemes, refs = {}, {}, {}
+    ipe = []
     for label, name, mr, sph, max_co in variants:
         pd = particle_dict(work, name, positions, mr, sph)
-        cases.append((label, ipe_case(work, flow, name, pd, {"maxCo": max_co})))
-    kin = kinematic_case(work, cases[0][1], "kinematicCloud", "0.3")
-    kin1 = kinematic_case(work, cases[0][1], "kinematicCloudMaxCo1", "1")
-    max_cos = {case: v[4] for (_, case), v in zip(cases, variants)}
-    max_cos.update({kin: "0.3", kin1: "1"})
-    header = ["cloud", "maxCo", "parcels", "deposited", "loop CPU [s]", "parcel-steps",
-              "us/parcel-step", "ratio", "sub-steps/parcel-step"]
-    # the same maxCo (0.3, the tutorial's) for both clouds; then both at maxCo 1, where
-    # ipe's DE error is unchanged (accuracy stage), the ratio to kinematicCloud at maxCo 1
-    every = ([("OpenFOAM kinematicCloud", kin)] + cases[:3]
-             + [("OpenFOAM kinematicCloud, maxCo 1", kin1)] + cases[3:])
+        case = ipe_case(work, flow, name, pd, {"maxCo": max_co})
+        ipe.append((label, case))
+        max_cos[case], schemes[case] = max_co, "etd2"
+        # each answer against the same cloud converged: maxCo 0.05, rtol 1e-4
+        ref = name.replace("MaxCo1", "") + "Reference"
+        if ref not in refs:
+            refs[ref] = ipe_case(work, flow, ref, pd, {"maxCo": "0.05", "rtol": "1e-4"})
+        refs[case] = refs[ref]
+    kin = {}  # (scheme, maxCo) -> case; maxCo 0.05 is that scheme's reference
+    for scheme in ("Euler", "analytical"):
+        for max_co, tag in (("0.3", ""), ("1", "MaxCo1"), ("0.05", "Reference")):
+            name = "kinematicCloud" + ("Analytical" if scheme == "analytical" else "") + tag
+            case = kinematic_case(work, ipe[0][1], name, max_co, scheme)
+            kin[scheme, max_co] = case
+            max_cos[case], schemes[case] = max_co, scheme
+    for (scheme, max_co), case in kin.items():
+        refs[case] = kin[scheme, "0.05"]
+    kinematic = set(kin.values())
+    # the same maxCo (0.3, the tutorial's) for both clouds; then both at maxCo 1
+    groups = [("0.3", ipe[:3]), ("1", ipe[3:])]
+    every = []
+    for max_co, rows in groups:
+        every += [("OpenFOAM kinematicCloud", kin["Euler", max_co]),
+                  ("OpenFOAM kinematicCloud", kin["analytical", max_co])] + rows
     counts = {}
 
-    def timer_for(label, kinematic):
+    def timer_for(case):
         def timer(log):
-            cpu, steps, sub = cloud_log(log, kinematic)
-            counts[label] = (steps, sub)
+            cpu, steps, sub = cloud_log(log, case in kinematic)
+            counts[case] = (steps, sub)
             return cpu, steps
         return timer
 
-    jobs = []
-    for label, case in every:
-        kinematic = case in (kin, kin1)
-        cmd = (["icoUncoupledKinematicParcelFoam", "-cloud", "kinematicCloud"] if kinematic
-               else ["ipeParcelFoam"])
-        jobs.append((label, case, cmd, timer_for(label, kinematic)))
-    times = fastest(jobs, REPEATS, "cost")
-    best = {label: (times[label],) + counts[label] for label, _ in every}
+    def command(case):
+        return (["icoUncoupledKinematicParcelFoam", "-cloud", "kinematicCloud"]
+                if case in kinematic else ["ipeParcelFoam"])
+
+    best = fastest([(os.path.basename(case), case, command(case), timer_for(case))
+                    for _, case in every], REPEATS, "cost")
+    times = {case: best[os.path.basename(case)] for _, case in every}
+    for ref in sorted(set(refs[case] for _, case in every)):  # once each, untimed
+        print("bench/cloud: cost: reference %s ..." % os.path.basename(ref), flush=True)
+        clean_times(ref)
+        run(command(ref), ref, "log.run")
+
+    def answer(case):
+        if case in kinematic:
+            return kinematic_deposited(case)
+        return {k: v[1] for k, v in deposited(case).items()}
+
+    d_tube = tube_diameter(flow)
+    header = ["cloud", "integration", "maxCo", "parcels", "deposited", "loop CPU [s]",
+              "parcel-steps", "us/parcel-step", "ratio to Euler", "ratio to analytical",
+              "sub-steps/parcel-step", "fate differs", "contact p50 /D", "contact p90 /D"]
     rows = []
-    base = None
     for label, case in every:
-        kinematic = case in (kin, kin1)
-        cpu, steps, sub = best[label]
+        steps, sub = counts[case]
+        us = 1e6 * times[case] / steps
+        group = max_cos[case]
+        base = [1e6 * times[kin[sch, group]] / counts[kin[sch, group]][0]
+                for sch in ("Euler", "analytical")]
         n = len(types_csv(case)) * positions
-        if kinematic:
-            log = open(os.path.join(case, "log.run")).read()
-            dep = sum(int(m) for m in re.findall(r"- stick\s+=\s+(\d+)",
-                                                 log.rsplit("\nTime = ", 1)[-1]))
-        else:
-            dep = sum(len(v) for v in deposits(case).values())
-        us = 1e6 * cpu / steps
-        if kinematic:
-            base = us  # each group's ratio is to the kinematicCloud above it
-        rows.append([label.split(",")[0], max_cos[case], n, dep, "%.2f" % cpu, steps, "%.3f" % us,
-                     "%.2f" % (us / base), "-" if kinematic else "%.2f" % (sub / steps)])
+        dep = answer(case)
+        flips, p50, p90 = agreement(answer(refs[case]), dep, n, d_tube)
+        rows.append([label, schemes[case], group, n, len(dep), "%.2f" % times[case], steps,
+                     "%.3f" % us, "%.2f" % (us / base[0]), "%.2f" % (us / base[1]),
+                     "-" if case in kinematic else "%.2f" % (sub / steps),
+                     "%.4f" % flips, "%.1e" % p50, "%.1e" % p90])
     write_csv(os.path.join(out, "cost.csv"), header, rows)
-    table("Cost per parcel-step, %d positions x 9 Stokes numbers, serial, fastest of %d:"
+    table("Cost per parcel-step, %d positions x 9 Stokes numbers, serial, fastest of %d; each"
+          " answer against the same cloud converged (maxCo 0.05; ipe also rtol 1e-4):"
           % (positions, REPEATS), header, rows)
     m = re.search(r"memory per parcel: (\d+) bytes \(the kinematic parcel it extends: (\d+)\)",
-                  open(os.path.join(cases[0][1], "log.run")).read())
+                  open(os.path.join(ipe[0][1], "log.run")).read())
     if m:
         print("  memory per parcel: ipe %s bytes, the KinematicParcel it extends %s bytes"
               % m.groups())
         with open(os.path.join(out, "memory.txt"), "w") as f:
             f.write("ipe parcel %s bytes, KinematicParcel %s bytes\n" % m.groups())
+
+
+def instructions(cmd, case, end_time, log):
+    """Instructions executed by cmd in case up to end_time (callgrind: exact and
+    reproducible, unlike times on a shared machine)."""
+    cd = os.path.join(case, "system", "controlDict")
+    text = open(cd).read()
+    text, n = re.subn(r"(?m)^(endTime\s+)[^;]+;", r"\g<1>%s;" % end_time, text, count=1)
+    if n != 1:
+        fail("no endTime in %s" % cd)
+    with open(cd, "w") as f:
+        f.write(text)
+    clean_times(case)
+    out = os.path.join(case, "callgrind.out")
+    run(["valgrind", "--tool=callgrind", "--callgrind-out-file=" + out] + cmd, case, log)
+    m = re.search(r"^summary: (\d+)", open(out).read(), re.M)
+    if not m:
+        fail("no summary line in %s" % out)
+    return int(m.group(1))
+
+
+def stage_instructions(work, flow, out, positions):
+    """Instructions per parcel-step of the cost stage's clouds (maxCo 0.3), on fewer
+    positions: the time loop's instructions are those of the whole run less those of a run
+    of the first (injection) step only."""
+    if shutil.which("valgrind") is None:
+        print("bench/cloud: instructions: valgrind not found (apt-get install -y valgrind),"
+              " stage skipped")
+        return
+    ipe = []
+    for label, name, mr, sph in (("ipe spheres", "spheres", "()", True),
+                                 ("ipe fibres", "fibres", "(0)", False),
+                                 ("ipe fibres + inclusion", "fibresInclusion", "(0.05)", False)):
+        pd = particle_dict(work, name + "Instructions", positions, mr, sph)
+        ipe.append((label, ipe_case(work, flow, name + "Instructions", pd, {"maxCo": "0.3"})))
+    every = [("OpenFOAM kinematicCloud", kinematic_case(work, ipe[0][1], "kinematicCloud" + s,
+                                                        "0.3", scheme), scheme)
+             for s, scheme in (("Instructions", "Euler"), ("AnalyticalInstructions", "analytical"))]
+    every += [(label, case, "etd2") for label, case in ipe]
+    dt = float(subprocess.run(["foamDictionary", "-entry", "deltaT", "-value",
+                               os.path.join(ipe[0][1], "system", "controlDict")],
+                              capture_output=True, text=True, check=True).stdout)
+    header = ["cloud", "integration", "parcels", "parcel-steps", "loop instructions",
+              "instructions/parcel-step", "ratio to Euler", "ratio to analytical"]
+    measured = []
+    for label, case, scheme in every:
+        kinematic = label.startswith("OpenFOAM")
+        cmd = (["icoUncoupledKinematicParcelFoam", "-cloud", "kinematicCloud"] if kinematic
+               else ["ipeParcelFoam"])
+        print("bench/cloud: instructions: %s (%s) ..." % (label, scheme), flush=True)
+        clean_times(case)
+        run(cmd, case, "log.run")  # kinematicCloud runs on to endTime: find where it is done
+        # steps 2 .. last, each with its final write: the run to the last less the run of
+        # the first step
+        steps, last = flow_steps(os.path.join(case, "log.run"), kinematic)
+        parcel_steps = sum(st[1] for st in steps[:last])
+        total = instructions(cmd, case, steps[last][0], "log.callgrind")
+        setup = instructions(cmd, case, "%.12g" % dt, "log.callgrind.setup")
+        measured.append((label, scheme, len(types_csv(case)) * positions, parcel_steps,
+                         total - setup))
+    base = [m[4] / m[3] for m in measured[:2]]  # kinematicCloud, Euler and analytical
+    rows = [m[:5] + ("%.0f" % (m[4] / m[3]), "%.2f" % (m[4] / m[3] / base[0]),
+                     "%.2f" % (m[4] / m[3] / base[1])) for m in measured]
+    write_csv(os.path.join(out, "instructions.csv"), header, rows)
+    table("Instructions per parcel-step (callgrind), %d positions x 9 Stokes numbers, maxCo 0.3:"
+          % positions, header, rows)
 
 
 def decompose(case, n, method, dirs):
@@ -402,6 +550,13 @@ def errors(ref, case, d_tube, ntypes):
     return e_de, e_x
 
 
+def clean_times(case):
+    """Removes the written times of a case (not 0)."""
+    for t in os.listdir(case):
+        if re.fullmatch(r"[0-9.eE+-]+", t) and t != "0":
+            shutil.rmtree(os.path.join(case, t))
+
+
 def fastest(jobs, repeats, what):
     """Runs every (label, case, cmd, timer) job `repeats` times, interleaved (the machine's
     speed drifts between runs: a shared virtual machine), and returns {label: fastest time}.
@@ -411,9 +566,7 @@ def fastest(jobs, repeats, what):
         for label, case, cmd, timer in jobs:
             print("bench/cloud: %s: %s (run %d of %d) ..." % (what, label, rep + 1, repeats),
                   flush=True)
-            for t in os.listdir(case):
-                if re.fullmatch(r"[0-9.eE+-]+", t) and t != "0":
-                    shutil.rmtree(os.path.join(case, t))
+            clean_times(case)
             run(cmd, case, "log.run")
             t, n = timer(os.path.join(case, "log.run"))
             if label in sub and n != sub[label]:
@@ -434,9 +587,7 @@ def stage_accuracy(work, flow, out, positions):
              ("auto tolerance 1 rtol 1e-2", {"model": "auto", "autoModelTolerance": "1"}),
              ("maxCo 0.6 rtol 1e-2", {"maxCo": "0.6"}),
              ("maxCo 1 rtol 1e-2", {"maxCo": "1"})]
-    d_tube = float(subprocess.run(
-        ["foamDictionary", "-entry", "D", "-value", os.path.join(flow, "system", "geometryDict")],
-        capture_output=True, text=True).stdout)
+    d_tube = tube_diameter(flow)
 
     def timer(log):
         cpu, _, sub = cloud_log(log, False)
@@ -471,14 +622,17 @@ def main():
         sys.exit(__doc__)
     work, out = (os.path.abspath(a) for a in sys.argv[1:3])
     stages, positions, npmax = sys.argv[3].split(","), int(sys.argv[4]), int(sys.argv[5])
-    unknown = set(stages) - {"cost", "scaling", "accuracy"}
+    unknown = set(stages) - {"cost", "instructions", "scaling", "accuracy"}
     if unknown:
-        fail("unknown stage(s) %s (cost, scaling, accuracy)" % ",".join(sorted(unknown)))
+        fail("unknown stage(s) %s (cost, instructions, scaling, accuracy)"
+             % ",".join(sorted(unknown)))
     os.makedirs(out, exist_ok=True)
     print("bench/cloud: machine: " + machine(out))
     flow = flow_case(work)
     if "cost" in stages:
         stage_cost(work, flow, out, positions)
+    if "instructions" in stages:
+        stage_instructions(work, flow, out, INSTRUCTION_POSITIONS)
     if "scaling" in stages:
         stage_scaling(work, flow, out, positions, npmax)
     if "accuracy" in stages:
