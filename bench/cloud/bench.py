@@ -325,18 +325,19 @@ def stage_cost(work, flow, out, positions):
         ("ipe fibres + inclusion", "fibresInclusion", "(0.05)", False, "0.3"),
         ("ipe fibres", "fibresMaxCo1", "(0)", False, "1"),
     ]
-    max_cos, schemes, refs = {}, {}, {}
+    max_cos, schemes = {}, {}
+    refs = {}  # case -> the same cloud converged
+    converged = {}  # name -> case
     ipe = []
     for label, name, mr, sph, max_co in variants:
         pd = particle_dict(work, name, positions, mr, sph)
         case = ipe_case(work, flow, name, pd, {"maxCo": max_co})
         ipe.append((label, case))
         max_cos[case], schemes[case] = max_co, "etd2"
-        # each answer against the same cloud converged: maxCo 0.05, rtol 1e-4
-        ref = name.replace("MaxCo1", "") + "Reference"
-        if ref not in refs:
-            refs[ref] = ipe_case(work, flow, ref, pd, {"maxCo": "0.05", "rtol": "1e-4"})
-        refs[case] = refs[ref]
+        ref = name.replace("MaxCo1", "") + "Reference"  # maxCo 0.05, rtol 1e-4
+        if ref not in converged:
+            converged[ref] = ipe_case(work, flow, ref, pd, {"maxCo": "0.05", "rtol": "1e-4"})
+        refs[case] = converged[ref]
     kin = {}  # (scheme, maxCo) -> case; maxCo 0.05 is that scheme's reference
     for scheme in ("Euler", "analytical"):
         for max_co, tag in (("0.3", ""), ("1", "MaxCo1"), ("0.05", "Reference")):
