@@ -137,6 +137,17 @@ void Foam::EllipsoidCloud<CloudType>::readSettings()
 template<class CloudType>
 void Foam::EllipsoidCloud<CloudType>::checkSubModels() const
 {
+    // Two-way coupling would be silently one-way: ipe parcels put no momentum
+    // back into the flow (UTrans stays zero)
+    if (this->solution().coupled())
+    {
+        const dictionary& sol = this->particleProperties().subDict("solution");
+        FatalIOErrorInFunction(sol)
+            << "'coupled' in " << sol.name() << " is true: ipe clouds are one-way"
+            << " coupled (the parcels put no momentum back into the flow);"
+            << " set coupled false" << exit(FatalIOError);
+    }
+
     // Forces and dispersion of KinematicCloud would be silently unused: the
     // C core computes every force and torque
     const dictionary& sub = this->subModelProperties();
@@ -401,6 +412,11 @@ Foam::EllipsoidCloud<CloudType>::EllipsoidCloud
     {
         checkSubModels();
         syncPointInterpolation();
+
+        // One-way coupling: KinematicCloud's momentum sources stay zero, so
+        // they are not written with every time (two vector fields' worth)
+        this->UTrans().writeOpt() = IOobject::NO_WRITE;
+        this->UCoeff().writeOpt() = IOobject::NO_WRITE;
 
         if (interception_)
         {
