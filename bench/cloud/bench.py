@@ -137,6 +137,12 @@ def types_csv(case):
         return list(csv.DictReader(f))
 
 
+def solver(kinematic):
+    """The command that runs a cloud case: OpenFOAM's kinematicCloud or ipe's."""
+    return (["icoUncoupledKinematicParcelFoam", "-cloud", "kinematicCloud"] if kinematic
+            else ["ipeParcelFoam"])
+
+
 def kinematic_case(work, spheres_case, name, max_co, scheme="Euler"):
     """OpenFOAM's kinematicCloud on the ipe spheres' mesh, field, positions and sizes, at
     the given maxCo, with the given integration scheme of U (Euler or analytical)."""
@@ -364,8 +370,7 @@ def stage_cost(work, flow, out, positions):
         return timer
 
     def command(case):
-        return (["icoUncoupledKinematicParcelFoam", "-cloud", "kinematicCloud"]
-                if case in kinematic else ["ipeParcelFoam"])
+        return solver(case in kinematic)
 
     best = fastest([(os.path.basename(case), case, command(case), timer_for(case))
                     for _, case in every], REPEATS, "cost")
@@ -456,8 +461,7 @@ def stage_instructions(work, flow, out, positions):
     measured = []
     for label, case, scheme in every:
         kinematic = label.startswith("OpenFOAM")
-        cmd = (["icoUncoupledKinematicParcelFoam", "-cloud", "kinematicCloud"] if kinematic
-               else ["ipeParcelFoam"])
+        cmd = solver(kinematic)
         print("bench/cloud: instructions: %s (%s) ..." % (label, scheme), flush=True)
         clean_times(case)
         run(cmd, case, "log.run")  # kinematicCloud runs on to endTime: find where it is done
