@@ -5,8 +5,9 @@
     from foamFields import read_field, read_scalars
 
 read_field(path): an ASCII list - labelField, scalarField, vectorField, the
-lagrangian "positions" file ("(x y z) celli") or a uniform "N{value}" - as a
-list of tuples of floats, one tuple per entry. read_scalars(path): the same for
+lagrangian "positions" file ("(x y z) celli"), a uniform "N{value}" or the
+nonuniform internalField of a volField - as a list of tuples of floats, one
+tuple per entry. read_scalars(path): the same for
 a list of numbers, as a list of floats.
 """
 import os
@@ -23,7 +24,9 @@ def tokens(text):
 
 def read_field(path):
     t = tokens(open(path).read())
-    i = 0
+    i = t.index("internalField") if "internalField" in t else 0
+    if t[i] == "internalField" and t[i + 1] == "uniform":
+        raise ValueError("%s: uniform internalField (no list)" % path)
     while not re.match(r"^\d+$", t[i]):
         i += 1
     n = int(t[i])

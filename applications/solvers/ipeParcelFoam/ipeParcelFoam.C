@@ -106,9 +106,14 @@ int main(int argc, char *argv[])
     bool stopping = false;
     while (runTime.loop())
     {
-        Info<< "Time = " << runTime.timeName() << nl << endl;
-
-        Info<< "Evolving " << cloud.name() << endl;
+        // The step's lines on the cloud's report steps only (reportInterval):
+        // in parallel each flushed line costs the ranks a wake-up of mpirun
+        const bool report = cloud.reportStep();
+        if (report)
+        {
+            Info<< "Time = " << runTime.timeName() << nl << endl;
+            Info<< "Evolving " << cloud.name() << endl;
+        }
         cloud.evolve();
 
         if
@@ -148,7 +153,10 @@ int main(int argc, char *argv[])
 
         runTime.write();
 
-        runTime.printExecutionTime(Info);
+        if (report)
+        {
+            runTime.printExecutionTime(Info);
+        }
     }
 
     Info<< "ipe: time loop wall clock " << loopClock.elapsedTime() << " s" << nl

@@ -221,7 +221,7 @@ void Foam::EllipsoidCloud<CloudType>::readSettings()
         {
             "types", "integration", "releaseEveryType", "initialOrientation",
             "eulerAngles", "initialVelocity", "initialAngularVelocity", "seed",
-            "maxAge", "interception", "autoModelTolerance", "reportInterval"
+            "maxAge", "interception", "autoModelTolerance", "reportInterval", "writeSubSteps"
         }
     );
 
@@ -313,6 +313,31 @@ void Foam::EllipsoidCloud<CloudType>::readSettings()
             << exit(FatalIOError);
     }
 
+    if (ipeDict_.getOrDefault<bool>("writeSubSteps", false))
+    {
+        IOobject io
+        (
+            this->name() + ":subSteps",
+            this->db().time().timeName(),
+            this->mesh(),
+            IOobject::MUST_READ,
+            IOobject::AUTO_WRITE
+        );
+        // A restart continues the count of the time it starts from
+        if (io.typeHeaderOk<volScalarField>(true))
+        {
+            subSteps_.reset(new volScalarField(io, this->mesh()));
+        }
+        else
+        {
+            io.readOpt() = IOobject::NO_READ;
+            subSteps_.reset
+            (
+                new volScalarField(io, this->mesh(), dimensionedScalar(dimless, Zero))
+            );
+        }
+    }
+
     Info<< "ipe cloud " << this->name() << ": " << types_.size()
         << " particle type(s)" << nl;
     for (const ipeParticleType& t : types_)
@@ -338,7 +363,8 @@ void Foam::EllipsoidCloud<CloudType>::readSettings()
         << ", initialAngularVelocity " << (omegaFromFluid_ ? "fluid" : "zero")
         << ", seed " << seed_ << ", maxAge " << maxAge_
         << ", interception " << interception_
-        << ", reportInterval " << reportInterval_ << nl
+        << ", reportInterval " << reportInterval_
+        << ", writeSubSteps " << subSteps_.valid() << nl
         << "    memory per parcel: " << sizeof(parcelType) << " bytes (the"
         << " kinematic parcel it extends: "
         << sizeof(typename parcelType::baseParcelType) << ")" << nl << endl;
@@ -975,17 +1001,56 @@ void Foam::EllipsoidCloud<CloudType>::motion
 
 
 template<class CloudType>
+bool Foam::EllipsoidCloud<CloudType>::reportStep() const
+{
+    const Time& time = this->db().time();
+    return
+        reportInterval_ == 1
+     || time.writeTime()
+     || time.timeIndex() % reportInterval_ == 0
+     || time.value() >= time.endTime().value() - 0.5*time.deltaTValue();
+}
+
+
+template<class CloudType>
+void Foam::EllipsoidCloud<CloudType>::preEvolve()
+{
+    // KinematicCloud's "Solving 3-D cloud" line, flushed every flow step: in
+    // parallel each flush wakes mpirun, which forwards the master's output
+    // and takes a core from the ranks (a quarter of a 2-rank run's time on a
+    // 2-core machine, measured); kept to the report steps
+    if (reportStep())
+    {
+        CloudType::preEvolve();
+        return;
+    }
+    const int level0 = messageStream::level;
+    messageStream::level = 0;
+    CloudType::preEvolve();
+    messageStream::level = level0;
+}
+
+
+template<class CloudType>
+void Foam::EllipsoidCloud<CloudType>::postEvolve()
+{
+    // Its blank line, as preEvolve's
+    if (reportStep())
+    {
+        CloudType::postEvolve();
+        return;
+    }
+    const int level0 = messageStream::level;
+    messageStream::level = 0;
+    CloudType::postEvolve();
+    messageStream::level = level0;
+}
+
+
+template<class CloudType>
 void Foam::EllipsoidCloud<CloudType>::info()
 {
-    // Every reportInterval-th flow step, at write times and at the end time
-    const Time& time = this->db().time();
-    if
-    (
-        reportInterval_ > 1
-     && !time.writeTime()
-     && time.timeIndex() % reportInterval_ != 0
-     && time.value() < time.endTime().value() - 0.5*time.deltaTValue()
-    )
+    if (!reportStep())
     {
         return;
     }

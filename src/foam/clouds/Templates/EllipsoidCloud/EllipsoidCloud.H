@@ -60,6 +60,7 @@ Usage
         maxAge                  0.5;        // [s]; 0 = never removed
         interception            yes;
         reportInterval          1;          // flow steps between reports
+        writeSubSteps           no;         // <cloud>:subSteps per cell
     }
     \endverbatim
 
@@ -77,6 +78,7 @@ Usage
         interception    | deposit when the surface touches    | no       | yes
         autoModelTolerance | error bound of model auto        | no       | 0.01
         reportInterval  | flow steps between accounting reports | no     | 1
+        writeSubSteps   | write the sub-steps per cell        | no       | no
     \endtable
 
     integration: method, model, rtol, atolPositionBySemiAxis (1e-3),
@@ -91,10 +93,18 @@ Usage
     postProcessing/<cloud>/status, one line (time, counts, identity), which
     bin/ipeCheckRun checks against the case's latest time. With
     reportInterval N > 1 the report (OpenFOAM's cloud info, ipe's accounting
-    with its identity check and status) is made every N-th flow step, at
-    write times and at the end time only: with a small cloud the report
-    costs more than the particles (the step's formatting and reductions do
-    not divide over processors).
+    with its identity check and status, and the per-step lines of the cloud
+    and of ipeParcelFoam) is made every N-th flow step, at write times and
+    at the end time only: with a small cloud the report costs more than the
+    particles (the step's formatting and reductions do not divide over
+    processors, and in parallel every line the master flushes wakes mpirun,
+    which forwards it on one of the ranks' cores).
+
+    writeSubSteps yes: the volScalarField <cloudName>:subSteps holds the
+    integrator sub-steps taken in each cell since the start of the run
+    (counted in the cell where a sub-step starts; read back on restart) and
+    is written with the cloud: the particle work of a pilot run, by which
+    ipeWorkDecomposition balances the processors of a parallel run.
 
     Steady mode (transient no; maxTrackTime; calcFrequency): OpenFOAM's
     injection models then also need a massFlowRate entry (any value: with
@@ -237,6 +247,9 @@ private:
         //- Integrator work on this processor (rhs, sub-steps, rejections)
         ipe_counters work_;
 
+        //- Sub-steps per cell since the start (writeSubSteps), else null
+        autoPtr<volScalarField> subSteps_;
+
         //- Load balance in parallel: this processor's sub-steps at the last
         //  report, and since the start the sum over the steps of the busiest
         //  processor's sub-steps and of all processors' (their ratio bounds
@@ -373,6 +386,9 @@ public:
             inline void countEscaped(const label ptype, const label patchi);
             inline void countRemoved(const label ptype);
 
+            //- One sub-step starts in cell celli (writeSubSteps)
+            inline void countSubStep(const label celli);
+
             //- True, once, for the parcel being injected: its injection-time
             //  move is skipped, Cloud::move moves it over the whole step
             inline bool skipInjectionMove(const parcelType& p);
@@ -399,6 +415,14 @@ public:
                 TrackCloudType& cloud,
                 typename parcelType::trackingData& td
             );
+
+            //- Is this flow step one of the reports (every reportInterval-th
+            //  step, write times, the end time)?
+            bool reportStep() const;
+
+            //- KinematicCloud's, with its per-step lines on report steps only
+            void preEvolve();
+            void postEvolve();
 
             //- Print the cloud information and check the accounting; at
             //  write times also store the counts (writeCounts)

@@ -115,4 +115,14 @@ inline void Foam::EllipsoidCloud<CloudType>::countRemoved(const label ptype)
 }
 
 
+template<class CloudType>
+inline void Foam::EllipsoidCloud<CloudType>::countSubStep(const label celli)
+{
+    if (subSteps_.valid())
+    {
+        subSteps_()[celli] += 1;
+    }
+}
+
+
 // ************************************************************************* //

@@ -367,6 +367,7 @@ bool Foam::EllipsoidParcel<ParcelType>::move
         const scalar hLeft =
             min(speed*tLeft > maxCo*l ? maxCo*l/speed : tLeft, tEddy);
 
+        cloud.countSubStep(p.cell());
         ipe_state s;
         getState(x, s);
         double h = hNext_;
