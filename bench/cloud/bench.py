@@ -8,7 +8,8 @@ Usage: bench.py WORK OUT STAGES POSITIONS NPMAX [IPOSITIONS]
     POSITIONS  release positions per particle type (ipeSeedPatch on the inlet)
     NPMAX      the largest rank count of the scaling stage (oversubscribed above
                the machine's cores: equivalence only, not speed)
-    IPOSITIONS release positions of the instructions stage (default 30)
+    IPOSITIONS release positions of the instructions stage (default 300, the cost
+               stage's)
 
 Stages (every number from this run, on this machine):
   cost      OpenFOAM's kinematicCloud (spheres, sphereDrag + gravity, stick
@@ -23,8 +24,9 @@ Stages (every number from this run, on this machine):
             run's answer against the same cloud converged (maxCo 0.05, ipe also
             rtol 1e-4): the parcels whose fate differs, and the median and 90th
             percentile of the distance between their contact points, by D.
-  instructions  the clouds of cost at maxCo 0.3 under callgrind, on 30
-            positions, and ipe fibres with U cellPointWall: instructions per
+  instructions  the clouds of cost at maxCo 0.3 under callgrind (one per core
+            at a time; run last, counts do not depend on the load), on
+            IPOSITIONS positions, and ipe fibres with U cellPointWall: instructions per
             parcel-step, exact and repeatable where times on a shared machine
             are not.
   scaling   the tutorial's quick study (36 types) serial and on 2..NPMAX ranks
@@ -39,6 +41,7 @@ Stages (every number from this run, on this machine):
 Writes OUT/{cost,instructions,scaling,accuracy}.csv, machine.txt and prints the
 tables (the README's performance section shows them).
 """
+import concurrent.futures
 import csv
 import math
 import os
@@ -56,9 +59,9 @@ from foamFields import read_field  # noqa: E402
 TUTORIAL = os.path.join(ROOT, "tutorials", "airwayBifurcation")
 SETUP = os.path.join(TUTORIAL, "particles", "setup.py")
 HERE = os.path.dirname(os.path.abspath(__file__))
-REPEATS = 3  # runs of each cost case; the fastest counts
-REPEATS_LONG = 2  # the same for the longer runs of the scaling and accuracy stages
-INSTRUCTION_POSITIONS = 30  # callgrind runs some 50 times slower
+REPEATS = 3  # runs of each cost and scaling case; the fastest counts
+REPEATS_LONG = 2  # the same for the longer runs of the accuracy stage
+INSTRUCTION_POSITIONS = 300  # the cost stage's releases (callgrind: some 50 times slower)
 
 
 def fail(msg):
@@ -128,7 +131,8 @@ def ipe_case(work, flow, name, pdict, integration=None, interpolation=None):
     text = open(props).read()
     for key, value in (integration or {}).items():
         text, n = re.subn(r"(?m)^(\s*%s\s+)[^;]+;" % key, r"\g<1>%s;" % value, text, count=1)
-        if n != 1 and key in ("autoModelTolerance", "reportInterval"):  # optional ipe entries
+        if n != 1 and key in ("autoModelTolerance", "reportInterval", "writeSubSteps"):
+            # optional ipe entries
             text, n = re.subn(r"(?m)^(\s*interception\s+\w+;)", r"\g<1>\n    %s %s;" % (key, value),
                               text, count=1)
         if n != 1:
@@ -480,8 +484,8 @@ def stage_instructions(work, flow, out, positions):
                               capture_output=True, text=True, check=True).stdout)
     header = ["cloud", "integration", "parcels", "parcel-steps", "loop instructions",
               "instructions/parcel-step", "ratio to Euler", "ratio to analytical"]
-    measured = []
-    for label, case, scheme in every:
+    def measure(job):
+        label, case, scheme = job
         kinematic = label.startswith("OpenFOAM")
         cmd = solver(kinematic)
         print("bench/cloud: instructions: %s (%s) ..." % (label, scheme), flush=True)
@@ -493,8 +497,11 @@ def stage_instructions(work, flow, out, positions):
         parcel_steps = sum(st[1] for st in steps[:last])
         total = instructions(cmd, case, steps[last][0], "log.callgrind")
         setup = instructions(cmd, case, "%.12g" % dt, "log.callgrind.setup")
-        measured.append((label, scheme, len(types_csv(case)) * positions, parcel_steps,
-                         total - setup))
+        return (label, scheme, len(types_csv(case)) * positions, parcel_steps, total - setup)
+
+    # instruction counts do not depend on the load: one cloud per core at a time
+    with concurrent.futures.ThreadPoolExecutor(max_workers=os.cpu_count() or 1) as pool:
+        measured = list(pool.map(measure, every))
     base = [m[4] / m[3] for m in measured[:2]]  # kinematicCloud, Euler and analytical
     rows = [m[:5] + ("%.0f" % (m[4] / m[3]), "%.2f" % (m[4] / m[3] / base[0]),
                      "%.2f" % (m[4] / m[3] / base[1])) for m in measured]
@@ -507,15 +514,37 @@ def decompose(case, n, method, dirs):
     with open(os.path.join(case, "system", "decomposeParDict"), "w") as f:
         f.write("FoamFile { version 2.0; format ascii; class dictionary;"
                 " object decomposeParDict; }\nnumberOfSubdomains %d;\nmethod %s;\n"
-                "coeffs { n (%s); }\n" % (n, method, dirs))
+                "coeffs { n (%s); }\nmanualCoeffs { dataFile \"cellDecomposition\"; }\n"
+                % (n, method, dirs))
     run(["decomposePar", "-force"], case, "log.decomposePar")
+
+
+def pilot_decomposition(work, flow, positions, case, n, dirs):
+    """decomposePar's manual file for case: a pilot run of a tenth of the release positions
+    with writeSubSteps, ipeWorkDecomposition by simple (dirs) weighted by its sub-steps per
+    cell. Returns the busiest processor's share of the pilot's work, unweighted and
+    weighted."""
+    pd = particle_dict(work, "pilot", max(positions // 10, 1), "(0 0.025 0.05)", True)
+    pilot = ipe_case(work, flow, "scaling_pilot", pd, {"writeSubSteps": "yes"})
+    clean_times(pilot)
+    run(["ipeParcelFoam"], pilot, "log.run")
+    with open(os.path.join(pilot, "system", "decomposeParDict"), "w") as f:
+        f.write("FoamFile { version 2.0; format ascii; class dictionary;"
+                " object decomposeParDict; }\nnumberOfSubdomains %d;\nmethod manual;\n"
+                "manualCoeffs { dataFile \"cellDecomposition\"; }\n"
+                "weighted { method simple; coeffs { n (%s); } }\n" % (n, dirs))
+    run(["ipeWorkDecomposition"], pilot, "log.ipeWorkDecomposition")
+    shutil.copy(os.path.join(pilot, "constant", "cellDecomposition"),
+                os.path.join(case, "constant", "cellDecomposition"))
+    log = open(os.path.join(pilot, "log.ipeWorkDecomposition")).read()
+    return [float(b) for b in re.findall(r"busiest (\S+):", log)]
 
 
 def stage_scaling(work, flow, out, positions, npmax):
     pd = particle_dict(work, "study", positions, "(0 0.025 0.05)", True)
     serial = ipe_case(work, flow, "scaling_np1", pd)
     layouts = [(2, "simple", "2 1 1"), (2, "simple", "1 2 1"), (2, "simple", "1 1 2"),
-               (2, "random", "1 1 1")]
+               (2, "random", "1 1 1"), (2, "manual", "1 2 1")]
     if npmax >= 4:
         layouts.append((4, "simple", "1 2 2"))
 
@@ -524,17 +553,22 @@ def stage_scaling(work, flow, out, positions, npmax):
 
     jobs = [("serial", serial, ["ipeParcelFoam"], timer)]
     for n, method, dirs in layouts:
-        label = method + ("" if method == "random" else " (%s)" % dirs)
+        label = {"random": "random", "manual": "simple (%s) weighted by a pilot" % dirs}.get(
+            method, "%s (%s)" % (method, dirs))
         case = os.path.join(work, "runs", "scaling_np%d_%s_%s" % (n, method, dirs.replace(" ", "")))
         if os.path.isdir(case):
             shutil.rmtree(case)
         shutil.copytree(serial, case)
+        if method == "manual":
+            shares = pilot_decomposition(work, flow, positions, case, n, dirs)
+            print("bench/cloud: pilot (%d positions): busiest share of its work %.4f unweighted,"
+                  " %.4f weighted" % (max(positions // 10, 1), shares[0], shares[1]), flush=True)
         decompose(case, n, method, dirs)
         # a repeated run starts from the decomposed initial state again
         cmd = ["bash", "-c", "rm -rf processor*/[1-9]* processor*/0.[0-9]* && mpirun "
                "--oversubscribe -np %d ipeParcelFoam -parallel" % n]
         jobs.append(("%d %s" % (n, label), case, cmd, timer))
-    times = fastest(jobs, REPEATS_LONG, "scaling")
+    times = fastest(jobs, REPEATS, "scaling")
 
     t1 = times["serial"]
     ref = deposited(serial)
@@ -558,7 +592,7 @@ def stage_scaling(work, flow, out, positions, npmax):
     write_csv(os.path.join(out, "scaling.csv"), header, rows)
     table("Parallel scaling, quick study (36 types x %d positions), fastest of %d; "
           "* oversubscribed (%d cores): equivalence only:"
-          % (positions, REPEATS_LONG, os.cpu_count()), header, rows)
+          % (positions, REPEATS, os.cpu_count()), header, rows)
 
 
 def errors(ref, case, d_tube, ntypes):
@@ -656,15 +690,16 @@ def main():
     os.makedirs(out, exist_ok=True)
     print("bench/cloud: machine: " + machine(out))
     flow = flow_case(work)
+    # the timed stages first, the instruction counts (not affected by the load) last
     if "cost" in stages:
         stage_cost(work, flow, out, positions)
-    if "instructions" in stages:
-        stage_instructions(work, flow, out,
-                           int(sys.argv[6]) if len(sys.argv) == 7 else INSTRUCTION_POSITIONS)
     if "scaling" in stages:
         stage_scaling(work, flow, out, positions, npmax)
     if "accuracy" in stages:
         stage_accuracy(work, flow, out, positions)
+    if "instructions" in stages:
+        stage_instructions(work, flow, out,
+                           int(sys.argv[6]) if len(sys.argv) == 7 else INSTRUCTION_POSITIONS)
 
 
 if __name__ == "__main__":
