@@ -69,7 +69,7 @@ void ipe_etd_frame_init(ipe_etd_frame *fr, const ipe_body *b, ipe_model model, c
  * does not cancel (|e^z - 1| >= 0.63), so exp, cheaper than expm1, is as accurate; below
  * z = -42, e^z < 6e-19 is below half an ulp of 1 and of e^z z0 against z0, and is taken as 0
  * (the usual case for h >> tau: no exp at all). */
-void ipe_etd_phi_scalar(double z, double *e, double *p1, double *p2, double *p3)
+static void phi123(double z, double *e, double *p1, double *p2, double *p3)
 {
     if (fabs(z) < 1.0) {
         /* 1/(j+3)!, j = 0..16: the remainder is below 1/20! ~ 4e-19, 3e-18 relative. */
@@ -109,6 +109,13 @@ void ipe_etd_phi_scalar(double z, double *e, double *p1, double *p2, double *p3)
     }
 }
 
+/* The same for the translation model's one rate; phi123 itself stays static so that the
+ * coupled step's per-mode loop inlines it (the call cost 56 instructions per sub-step). */
+void ipe_etd_phi_scalar(double z, double *e, double *p1, double *p2, double *p3)
+{
+    phi123(z, e, p1, p2, p3);
+}
+
 void ipe_etd_phi_eval(const ipe_etd_frame *fr, double ch, ipe_etd_phi *ph)
 {
     const unsigned char *first = fr->md->first;
@@ -121,7 +128,7 @@ void ipe_etd_phi_eval(const ipe_etd_frame *fr, double ch, ipe_etd_phi *ph)
             ph->p2[i] = ph->p2[j];
             ph->p3[i] = ph->p3[j];
         } else {
-            ipe_etd_phi_scalar(-fr->r[i] * ch, ph->e + i, ph->p1 + i, ph->p2 + i, ph->p3 + i);
+            phi123(-fr->r[i] * ch, ph->e + i, ph->p1 + i, ph->p2 + i, ph->p3 + i);
         }
     }
 }
