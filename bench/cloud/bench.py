@@ -59,8 +59,10 @@ from foamFields import read_field  # noqa: E402
 TUTORIAL = os.path.join(ROOT, "tutorials", "airwayBifurcation")
 SETUP = os.path.join(TUTORIAL, "particles", "setup.py")
 HERE = os.path.dirname(os.path.abspath(__file__))
-REPEATS = 3  # runs of each cost and scaling case; the fastest counts
+REPEATS = 3  # runs of each cost case; the fastest counts
+REPEATS_SCALING = 5  # 2-rank runs suffer most from a shared machine's stolen time
 REPEATS_LONG = 2  # the same for the longer runs of the accuracy stage
+ALL_TIMES = {}  # (stage, label) -> the time of every repeat, in order
 INSTRUCTION_POSITIONS = 300  # the cost stage's releases (callgrind: some 50 times slower)
 
 
@@ -343,6 +345,30 @@ def write_csv(path, header, rows):
         wr.writerows(rows)
 
 
+def cost_split(out, runs):
+    """Each run's loop CPU split into a per-flow-step part and a per-parcel part: a least-squares
+    fit of every step's CPU (ExecutionTime, 0.01 s resolution: a fit over the ~2 500 steps) to a +
+    b n, n the parcels in flight at the step's start; from each case's last run (log.run).
+    runs: [(label, integration, maxCo, case, kinematic)]. Writes cost_split.csv."""
+    header = ["cloud", "integration", "maxCo", "flow steps", "per flow step [ms]",
+              "per parcel-step [us]", "per parcel-step ratio to analytical"]
+    fits = []
+    for label, scheme, max_co, case, kinematic in runs:
+        steps, last = flow_steps(os.path.join(case, "log.run"), kinematic)
+        xs = [steps[k - 1][1] for k in range(1, last)]
+        ys = [steps[k][2] - steps[k - 1][2] for k in range(1, last)]
+        mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
+        b = (sum((x - mx) * (y - my) for x, y in zip(xs, ys))
+             / sum((x - mx) ** 2 for x in xs))
+        fits.append((label, scheme, max_co, len(xs), 1e3 * (my - b * mx), 1e6 * b))
+    rows = []
+    for label, scheme, max_co, n, a, b in fits:
+        base = next(f[5] for f in fits if f[1] == "analytical" and f[2] == max_co)
+        rows.append([label, scheme, max_co, n, "%.3f" % a, "%.3f" % b, "%.2f" % (b / base)])
+    write_csv(os.path.join(out, "cost_split.csv"), header, rows)
+    table("The loop CPU split (fit per step: a + b x parcels in flight):", header, rows)
+
+
 def stage_cost(work, flow, out, positions):
     variants = [
         ("ipe spheres", "spheres", "()", True, "0.3"),
@@ -429,6 +455,8 @@ def stage_cost(work, flow, out, positions):
     table("Cost per parcel-step, %d positions x 9 Stokes numbers, serial, fastest of %d; each"
           " answer against the same cloud converged (maxCo 0.05; ipe also rtol 1e-4):"
           % (positions, REPEATS), header, rows)
+    cost_split(out, [(label, schemes[case], max_cos[case], case, case in kinematic)
+                     for label, case in every])
     m = re.search(r"memory per parcel: (\d+) bytes \(the kinematic parcel it extends: (\d+)\)",
                   open(os.path.join(ipe[0][1], "log.run")).read())
     if m:
@@ -565,17 +593,29 @@ def stage_scaling(work, flow, out, positions, npmax):
                   " %.4f weighted" % (max(positions // 10, 1), shares[0], shares[1]), flush=True)
         decompose(case, n, method, dirs)
         # a repeated run starts from the decomposed initial state again
-        cmd = ["bash", "-c", "rm -rf processor*/[1-9]* processor*/0.[0-9]* && mpirun "
-               "--oversubscribe -np %d ipeParcelFoam -parallel" % n]
+        over = " --oversubscribe" if n > (os.cpu_count() or 1) else ""
+        cmd = ["bash", "-c", "rm -rf processor*/[1-9]* processor*/0.[0-9]* && mpirun%s "
+               "-np %d ipeParcelFoam -parallel" % (over, n)]
         jobs.append(("%d %s" % (n, label), case, cmd, timer))
-    times = fastest(jobs, REPEATS, "scaling")
+    times = fastest(jobs, REPEATS_SCALING, "scaling")
 
     t1 = times["serial"]
     ref = deposited(serial)
     ntypes = len(types_csv(serial))
     header = ["ranks", "decomposition", "loop wall [s]", "speed-up", "efficiency",
-              "deposits", "differ from serial", "max |dDE|", "max |d contact| [m]"]
-    rows = [[1, "-", "%.2f" % t1, "1.00", "1.00", len(ref), "-", "-", "-"]]
+              "deposits", "differ from serial", "max |dDE|", "max |d contact| [m]",
+              "particle-work bound", "every run [s]"]
+
+    def bound(case):
+        m = re.findall(r"speed-up at most (\S+) from the particle work",
+                       open(os.path.join(case, "log.run")).read())
+        return "%.2f" % float(m[-1]) if m else "-"
+
+    def every_run(label):
+        return " ".join("%.2f" % t for t in ALL_TIMES[("scaling", label)])
+
+    rows = [[1, "-", "%.2f" % t1, "1.00", "1.00", len(ref), "-", "-", "-", "-",
+             every_run("serial")]]
     for (n, method, dirs), (label, case, _, _) in zip(layouts, jobs[1:]):
         run(["reconstructPar", "-latestTime"], case, "log.reconstructPar")
         dep = deposited(case)
@@ -588,11 +628,11 @@ def stage_scaling(work, flow, out, positions, npmax):
         rows.append([n, label.split(" ", 1)[1], "%.2f" % tn,
                      "%.2f" % (t1 / tn) + ("*" if over else ""),
                      "%.2f" % (t1 / tn / n) + ("*" if over else ""), len(dep), differ,
-                     "%.4f" % e_de, "%.2g" % dc])
+                     "%.4f" % e_de, "%.2g" % dc, bound(case), every_run(label)])
     write_csv(os.path.join(out, "scaling.csv"), header, rows)
     table("Parallel scaling, quick study (36 types x %d positions), fastest of %d; "
           "* oversubscribed (%d cores): equivalence only:"
-          % (positions, REPEATS, os.cpu_count()), header, rows)
+          % (positions, REPEATS_SCALING, os.cpu_count()), header, rows)
 
 
 def errors(ref, case, d_tube, ntypes):
@@ -634,6 +674,7 @@ def fastest(jobs, repeats, what):
                 fail("%s: %d sub-steps in one run, %d in another" % (label, n, sub[label]))
             sub[label] = n
             best[label] = min(best.get(label, t), t)
+            ALL_TIMES.setdefault((what, label), []).append(t)
     return best
 
 
