@@ -1013,37 +1013,35 @@ bool Foam::EllipsoidCloud<CloudType>::reportStep() const
 
 
 template<class CloudType>
+template<class Call>
+void Foam::EllipsoidCloud<CloudType>::onReportStepsOnly(const Call& call)
+{
+    // KinematicCloud's per-step lines ("Solving 3-D cloud" and a blank one),
+    // flushed every flow step: in parallel each flush wakes mpirun, which
+    // forwards the master's output and takes a core from the ranks (a quarter
+    // of a 2-rank run's time on a 2-core machine, measured); kept to the
+    // report steps
+    const int level0 = messageStream::level;
+    if (!reportStep())
+    {
+        messageStream::level = 0;
+    }
+    call();
+    messageStream::level = level0;
+}
+
+
+template<class CloudType>
 void Foam::EllipsoidCloud<CloudType>::preEvolve()
 {
-    // KinematicCloud's "Solving 3-D cloud" line, flushed every flow step: in
-    // parallel each flush wakes mpirun, which forwards the master's output
-    // and takes a core from the ranks (a quarter of a 2-rank run's time on a
-    // 2-core machine, measured); kept to the report steps
-    if (reportStep())
-    {
-        CloudType::preEvolve();
-        return;
-    }
-    const int level0 = messageStream::level;
-    messageStream::level = 0;
-    CloudType::preEvolve();
-    messageStream::level = level0;
+    onReportStepsOnly([this]() { CloudType::preEvolve(); });
 }
 
 
 template<class CloudType>
 void Foam::EllipsoidCloud<CloudType>::postEvolve()
 {
-    // Its blank line, as preEvolve's
-    if (reportStep())
-    {
-        CloudType::postEvolve();
-        return;
-    }
-    const int level0 = messageStream::level;
-    messageStream::level = 0;
-    CloudType::postEvolve();
-    messageStream::level = level0;
+    onReportStepsOnly([this]() { CloudType::postEvolve(); });
 }
 
 

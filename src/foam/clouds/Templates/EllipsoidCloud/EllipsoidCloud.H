@@ -303,6 +303,10 @@ private:
         //  synchronised across processors (v1912 does it in debug mode only)
         void syncPointInterpolation() const;
 
+        //- Make a call with Info silenced unless this is a report step
+        template<class Call>
+        void onReportStepsOnly(const Call& call);
+
         //- Read the counts from the cloud's output properties (restart)
         void readCounts();
 
