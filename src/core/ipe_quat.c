@@ -154,3 +154,111 @@ double ipe_quat_angle(const double a[4], const double b[4])
     ipe_quat_mul(a, bc, d);
     return 2.0 * atan2(sqrt(d[1] * d[1] + d[2] * d[2] + d[3] * d[3]), fabs(d[0]));
 }
+
+/* |A^T A - I|_max and det A of a row-major 3x3 matrix; -1 if A is not finite. */
+static double orthogonality_defect(const double A[9], double *det)
+{
+    double worst = 0.0;
+    for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j) {
+            const double aij = A[i] * A[j] + A[3 + i] * A[3 + j] + A[6 + i] * A[6 + j];
+            const double e = fabs(aij - (i == j ? 1.0 : 0.0));
+            worst = e > worst ? e : worst;
+        }
+    }
+    *det = A[0] * (A[4] * A[8] - A[5] * A[7]) - A[1] * (A[3] * A[8] - A[5] * A[6]) +
+           A[2] * (A[3] * A[7] - A[4] * A[6]);
+    return isfinite(worst) && isfinite(*det) ? worst : -1.0;
+}
+
+int ipe_quat_from_rotation(const double A[9], double q[4])
+{
+    double det;
+    const double defect = orthogonality_defect(A, &det);
+    if (defect < 0.0 || defect > 1e-9 || fabs(det - 1.0) > 1e-9) {
+        return -1;
+    }
+    /* Shepperd (1978): divide by the largest of 4 q0^2, 4 q1^2, 4 q2^2, 4 q3^2 (never below 1). */
+    const double tr = A[0] + A[4] + A[8];
+    double r[4];
+    if (tr >= A[0] && tr >= A[4] && tr >= A[8]) {
+        const double s = 2.0 * sqrt(1.0 + tr); /* 4 q0 */
+        r[0] = 0.25 * s;
+        r[1] = (A[7] - A[5]) / s;
+        r[2] = (A[2] - A[6]) / s;
+        r[3] = (A[3] - A[1]) / s;
+    } else if (A[0] >= A[4] && A[0] >= A[8]) {
+        const double s = 2.0 * sqrt(1.0 + A[0] - A[4] - A[8]); /* 4 q1 */
+        r[0] = (A[7] - A[5]) / s;
+        r[1] = 0.25 * s;
+        r[2] = (A[1] + A[3]) / s;
+        r[3] = (A[2] + A[6]) / s;
+    } else if (A[4] >= A[8]) {
+        const double s = 2.0 * sqrt(1.0 - A[0] + A[4] - A[8]); /* 4 q2 */
+        r[0] = (A[2] - A[6]) / s;
+        r[1] = (A[1] + A[3]) / s;
+        r[2] = 0.25 * s;
+        r[3] = (A[5] + A[7]) / s;
+    } else {
+        const double s = 2.0 * sqrt(1.0 - A[0] - A[4] + A[8]); /* 4 q3 */
+        r[0] = (A[3] - A[1]) / s;
+        r[1] = (A[2] + A[6]) / s;
+        r[2] = (A[5] + A[7]) / s;
+        r[3] = 0.25 * s;
+    }
+    const double sgn = r[0] < 0.0 ? -1.0 : 1.0;
+    for (int i = 0; i < 4; ++i) {
+        q[i] = sgn * r[i];
+    }
+    return ipe_quat_normalise(q);
+}
+
+int ipe_quat_transform(const double T[9], const double r_b[3], double q[4])
+{
+    double det;
+    const double defect = orthogonality_defect(T, &det);
+    if (defect < 0.0 || defect > 1e-9) {
+        return -1;
+    }
+    double P[9];
+    for (int i = 0; i < 9; ++i) {
+        P[i] = T[i];
+    }
+    if (det < 0.0) {
+        /* The body's mirror plane: normal e1 x r_b in body axes, (0, -r3, r2)/|.|, or axis 3
+         * when the inclusion is on the axis (or there is none). */
+        double m_b[3] = {0.0, -r_b[2], r_b[1]};
+        const double n = sqrt(m_b[1] * m_b[1] + m_b[2] * m_b[2]);
+        if (n > 0.0) {
+            m_b[1] /= n;
+            m_b[2] /= n;
+        } else {
+            m_b[2] = 1.0;
+        }
+        /* Lab components m = R^T m_b (R maps lab to body). */
+        double R[9], m[3];
+        ipe_quat_to_matrix(q, R);
+        for (int i = 0; i < 3; ++i) {
+            m[i] = R[i] * m_b[0] + R[3 + i] * m_b[1] + R[6 + i] * m_b[2];
+        }
+        /* P = T (I - 2 m m^T) */
+        for (int i = 0; i < 3; ++i) {
+            const double Tm = T[3 * i] * m[0] + T[3 * i + 1] * m[1] + T[3 * i + 2] * m[2];
+            for (int j = 0; j < 3; ++j) {
+                P[3 * i + j] = T[3 * i + j] - 2.0 * Tm * m[j];
+            }
+        }
+    }
+    double qP[4], r[4];
+    if (ipe_quat_from_rotation(P, qP) != 0) {
+        return -1;
+    }
+    ipe_quat_mul(qP, q, r);
+    if (ipe_quat_normalise(r) != 0) {
+        return -1;
+    }
+    for (int i = 0; i < 4; ++i) {
+        q[i] = r[i];
+    }
+    return 0;
+}

@@ -50,6 +50,22 @@ void ipe_quat_log(const double q[4], double theta[3]);
  * a (x) b*, accurate for small angles (where acos of the scalar part loses half the digits). */
 double ipe_quat_angle(const double a[4], const double b[4]);
 
+/* The unit quaternion q (q0 >= 0) of the proper rotation A, row-major, x' = A x in the lab:
+ * ipe_quat_to_matrix(q) = A^T. Shepperd's method (the largest of the four pivots), so it is
+ * accurate at every angle. Returns 0, or -1 (q untouched) if A is not a rotation to 1e-9
+ * (|A^T A - I| or |det A - 1|), or not finite. */
+int ipe_quat_from_rotation(const double A[9], double q[4]);
+
+/* Applies the lab orthogonal map T (row-major, x' = T x: a rotational cyclic's or a mirror's) to
+ * a body of orientation q. A rotation (det T = +1): q <- q_T (x) q. A reflection (det T = -1)
+ * maps the body onto its mirror image; a prolate spheroid (axis 1) with a spherical inclusion
+ * centred at r_b (body frame) is symmetric across the plane through axis 1 and r_b, so the
+ * image is the same body rotated by P = T (I - 2 m m^T), m that plane's unit normal in the lab
+ * (any plane through axis 1 if r_b is on it): q <- q_P (x) q. (The lab angular velocity, a
+ * pseudovector, maps to det(T) T w.) Returns 0, or -1 (q untouched) if T is not orthogonal to
+ * 1e-9 or not finite. */
+int ipe_quat_transform(const double T[9], const double r_b[3], double q[4]);
+
 #ifdef __cplusplus
 }
 #endif

@@ -2,7 +2,8 @@
  *
  * test_quat.c - quaternion algebra (ipe_quat.h, doc/model.md §1, Eq. 10-12): the Eq. 10 example,
  * orthogonality of R, R against an independently built z-x-z product of rotation matrices,
- * exp/log round trip, the kinematics against a finite difference, norm drift over 1e6 steps.
+ * exp/log round trip, the kinematics against a finite difference, norm drift over 1e6 steps,
+ * the quaternion of a rotation matrix and the map of an orientation by a rotation or a mirror.
  */
 #include "ipe_linalg.h"
 #include "ipe_quat.h"
@@ -270,6 +271,151 @@ static void test_normalise(void **state)
     assert_true(nq[3] == 1.0);
 }
 
+/* Rot(q) y: body components y to lab (R(q)^T y). */
+static void body_to_lab(const double q[4], const double y[3], double x[3])
+{
+    double R[9];
+    ipe_quat_to_matrix(q, R);
+    for (int i = 0; i < 3; ++i) {
+        x[i] = R[i] * y[0] + R[3 + i] * y[1] + R[6 + i] * y[2];
+    }
+}
+
+static void matvec3(const double A[9], const double y[3], double x[3])
+{
+    for (int i = 0; i < 3; ++i) {
+        x[i] = A[3 * i] * y[0] + A[3 * i + 1] * y[1] + A[3 * i + 2] * y[2];
+    }
+}
+
+/* ipe_quat_from_rotation inverts ipe_quat_to_matrix (A = R(q)^T) to rounding at random angles
+ * and at the pivots' edges (identity, half turns about each axis and a diagonal), q0 >= 0;
+ * a non-orthogonal matrix, a reflection and a NaN are refused with q untouched. */
+static void test_from_rotation_roundtrip(void **state)
+{
+    (void)state;
+    double qs[8][4] = {{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}, {0, 1, 1, 1}};
+    for (int k = 5; k < 8; ++k) {
+        random_quat(qs[k]);
+    }
+    assert_int_equal(ipe_quat_normalise(qs[4]), 0);
+    for (int n = 0; n < 2000; ++n) {
+        double q[4], R[9], A[9], p[4];
+        if (n < 8) {
+            for (int i = 0; i < 4; ++i) {
+                q[i] = qs[n][i];
+            }
+        } else {
+            random_quat(q);
+        }
+        ipe_quat_to_matrix_unit(q, R);
+        for (int i = 0; i < 3; ++i) {
+            for (int j = 0; j < 3; ++j) {
+                A[3 * i + j] = R[3 * j + i];
+            }
+        }
+        assert_int_equal(ipe_quat_from_rotation(A, p), 0);
+        assert_true(p[0] >= 0.0);
+        assert_true(ipe_quat_angle(p, q) < 1e-14);
+        double e = 0.0; /* the same quaternion up to sign, component by component */
+        const double sgn = p[0] * q[0] + p[1] * q[1] + p[2] * q[2] + p[3] * q[3] < 0 ? -1 : 1;
+        for (int i = 0; i < 4; ++i) {
+            e = fmax(e, fabs(p[i] - sgn * q[i]));
+        }
+        assert_true(e < 4e-16 * 8);
+    }
+    double q[4] = {0.5, 0.5, 0.5, 0.5};
+    const double skew[9] = {1, 1e-6, 0, 0, 1, 0, 0, 0, 1};
+    const double mirror[9] = {1, 0, 0, 0, 1, 0, 0, 0, -1};
+    const double nan[9] = {NAN, 0, 0, 0, 1, 0, 0, 0, 1};
+    assert_int_equal(ipe_quat_from_rotation(skew, q), -1);
+    assert_int_equal(ipe_quat_from_rotation(mirror, q), -1);
+    assert_int_equal(ipe_quat_from_rotation(nan, q), -1);
+    assert_true(q[0] == 0.5 && q[3] == 0.5);
+}
+
+/* ipe_quat_transform. A rotation T: every body vector y maps as T Rot(q) y = Rot(q') y (the
+ * 1/8 turn of a cyclic sector and random ones). A mirror T = I - 2 n n^T: q' is a rotation whose
+ * long axis and inclusion centre are the mirror images of the old ones - together they fix a
+ * spheroid with its inclusion - for an inclusion off the axis, on it, and without one; T not
+ * orthogonal is refused. */
+static void test_transform_rotation_and_mirror(void **state)
+{
+    (void)state;
+    const double c = cos(M_PI / 4), s = sin(M_PI / 4);
+    const double Tz[9] = {c, -s, 0, s, c, 0, 0, 0, 1};
+    const double rbs[3][3] = {{0.3e-6, -0.2e-6, 0.1e-6}, {0.4e-6, 0, 0}, {0, 0, 0}};
+    double worst = 0.0;
+    for (int n = 0; n < 500; ++n) {
+        double T[9], q[4], q2[4];
+        if (n == 0) {
+            for (int i = 0; i < 9; ++i) {
+                T[i] = Tz[i];
+            }
+        } else {
+            double qt[4], R[9];
+            random_quat(qt);
+            ipe_quat_to_matrix_unit(qt, R);
+            for (int i = 0; i < 9; ++i) {
+                T[i] = R[i]; /* R(qt) is a rotation too */
+            }
+        }
+        random_quat(q);
+        for (int i = 0; i < 4; ++i) {
+            q2[i] = q[i];
+        }
+        assert_int_equal(ipe_quat_transform(T, rbs[0], q2), 0);
+        for (int k = 0; k < 3; ++k) {
+            double y[3] = {urand(), urand(), urand()}, x[3], Tx[3], x2[3];
+            body_to_lab(q, y, x);
+            matvec3(T, x, Tx);
+            body_to_lab(q2, y, x2);
+            for (int i = 0; i < 3; ++i) {
+                worst = fmax(worst, fabs(x2[i] - Tx[i]));
+            }
+        }
+    }
+    assert_true(worst < 1e-14);
+
+    worst = 0.0;
+    for (int n = 0; n < 600; ++n) {
+        const double *rb = rbs[n % 3];
+        double nv[3] = {urand(), urand(), urand()};
+        const double nn = sqrt(ipe_dot3(nv, nv));
+        double T[9], q[4], q2[4];
+        for (int i = 0; i < 3; ++i) {
+            for (int j = 0; j < 3; ++j) {
+                T[3 * i + j] = (i == j ? 1.0 : 0.0) - 2.0 * nv[i] * nv[j] / (nn * nn);
+            }
+        }
+        random_quat(q);
+        for (int i = 0; i < 4; ++i) {
+            q2[i] = q[i];
+        }
+        assert_int_equal(ipe_quat_transform(T, rb, q2), 0);
+        assert_true(fabs(q2[0] * q2[0] + q2[1] * q2[1] + q2[2] * q2[2] + q2[3] * q2[3] - 1) <
+                    1e-15);
+        const double e1[3] = {1, 0, 0};
+        const double *ys[2] = {e1, rb};
+        for (int k = 0; k < 2; ++k) {
+            double x[3], Tx[3], x2[3];
+            body_to_lab(q, ys[k], x);
+            matvec3(T, x, Tx);
+            body_to_lab(q2, ys[k], x2);
+            const double scale = sqrt(ipe_dot3(ys[k], ys[k]));
+            for (int i = 0; i < 3; ++i) {
+                worst = fmax(worst, fabs(x2[i] - Tx[i]) / (scale > 0 ? scale : 1.0));
+            }
+        }
+    }
+    assert_true(worst < 1e-14);
+
+    double q[4] = {1, 0, 0, 0};
+    const double bad[9] = {1, 0, 0, 0, 2, 0, 0, 0, 1};
+    assert_int_equal(ipe_quat_transform(bad, rbs[0], q), -1);
+    assert_true(q[0] == 1.0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -282,6 +428,8 @@ int main(void)
         cmocka_unit_test(test_rotate_norm_drift_1e6),
         cmocka_unit_test(test_angle_between),
         cmocka_unit_test(test_normalise),
+        cmocka_unit_test(test_from_rotation_roundtrip),
+        cmocka_unit_test(test_transform_rotation_and_mirror),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -79,6 +79,10 @@ void Foam::EllipsoidParcel<ParcelType>::trackPending
     while (td.keepParticle && !td.switchProcessor && pendingTime_ > 0)
     {
         const point start(p.position());
+        // The direction of this track, for a cyclicAMI to cast its ray along
+        // (what is left of pending_ is zero when the face is reached at the
+        // end of the sub-step: the AMI then misses and relocates the parcel)
+        const vector direction(pending_);
         const scalar remaining = p.trackToFace(pending_, pendingTime_/trackTime);
         const scalar dt = (1 - remaining)*pendingTime_;
         pending_ *= remaining;
@@ -92,7 +96,7 @@ void Foam::EllipsoidParcel<ParcelType>::trackPending
         cloud.functions().postMove(p, dt, start, td.keepParticle);
         if (p.onFace() && td.keepParticle)
         {
-            p.hitFace(pending_, cloud, td);
+            p.hitFace(direction, cloud, td);
         }
     }
 }
@@ -483,31 +487,9 @@ void Foam::EllipsoidParcel<ParcelType>::hitBasicPatch
 }
 
 
-template<class ParcelType>
-void Foam::EllipsoidParcel<ParcelType>::transformProperties(const tensor& T)
-{
-    if (mag(T - tensor::I) > SMALL)
-    {
-        FatalErrorInFunction
-            << "Rotational cyclic patches are not supported by ipe parcels"
-            << exit(FatalError);
-    }
-    ParcelType::transformProperties(T);
-}
-
-
-template<class ParcelType>
-void Foam::EllipsoidParcel<ParcelType>::transformProperties
-(
-    const vector& separation
-)
-{
-    ParcelType::transformProperties(separation);
-}
-
-
 // * * * * * * * * * * * * * * * *  IOStream operators * * * * * * * * * * * //
 
+#include "EllipsoidParcelTransform.C"
 #include "EllipsoidParcelIO.C"
 
 // ************************************************************************* //

@@ -32,6 +32,7 @@ SourceFiles
     EllipsoidParcelI.H
     EllipsoidParcelTrackingDataI.H
     EllipsoidParcel.C
+    EllipsoidParcelTransform.C
     EllipsoidParcelIO.C
 
 \*---------------------------------------------------------------------------*/
@@ -216,6 +217,16 @@ protected:
             const scalar margin
         );
 
+        //- Rotate or mirror by T the lab vectors the parcel carries besides
+        //  U: q (a mirror image of a body with its inclusion centred at
+        //  inclusion, body frame), omega, pending, UTurb
+        //  (EllipsoidParcelTransform.C)
+        void transformVectors(const tensor& T, const vector& inclusion);
+
+        //- Reflect the parcel off the symmetry or wedge face it is on
+        template<class TrackCloudType>
+        void reflect(TrackCloudType& cloud);
+
 
 public:
 
@@ -349,7 +360,19 @@ public:
             template<class TrackCloudType>
             void hitBasicPatch(TrackCloudType& cloud, trackingData& td);
 
-            //- Transform the physical properties by the tensor T
+            //- A wedge, symmetryPlane or symmetry patch: the parcel is
+            //  reflected (OpenFOAM's particle aborts on a wedge)
+            template<class TrackCloudType>
+            void hitWedgePatch(TrackCloudType& cloud, trackingData& td);
+
+            template<class TrackCloudType>
+            void hitSymmetryPlanePatch(TrackCloudType& cloud, trackingData& td);
+
+            template<class TrackCloudType>
+            void hitSymmetryPatch(TrackCloudType& cloud, trackingData& td);
+
+            //- Transform the physical properties by the rotation T (a
+            //  rotational cyclic or processorCyclic)
             virtual void transformProperties(const tensor& T);
 
             //- Transform the physical properties by a separation
