@@ -12,6 +12,7 @@
 #include "cloudSolution.H"
 #include "patchInteractionDataList.H"
 #include "wallPolyPatch.H"
+#include "wedgePolyPatch.H"
 #include "ipeDispersionModel.H"
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
@@ -193,6 +194,59 @@ void Foam::ipeCloudChecks::wallInteraction
 }
 
 
+void Foam::ipeCloudChecks::meshMotion(const fvMesh& mesh, const word& cloudName)
+{
+    // pimpleFoam's mesh is a dynamicFvMesh: staticFvMesh without a
+    // dynamicMeshDict; ipeParcelFoam's a plain fvMesh
+    const word type(static_cast<const polyMesh&>(mesh).type());
+    if
+    (
+        (type == fvMesh::typeName || type == "staticFvMesh")
+     && !mesh.moving() && !mesh.topoChanging()
+    )
+    {
+        return;
+    }
+    // Why not (issue 25 A): ipeWallSearch keeps the wall triangles and a
+    // reference to the cell centres, which a mesh motion deletes (a SIGSEGV
+    // in ipeNearWall::band or the interception at the first step), and
+    // wall distances that would be stale; the parcels' wallRef_/wallFree_
+    // bound the distance to walls that moved
+    IOobject io
+    (
+        "dynamicMeshDict",
+        mesh.time().constant(),
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE,
+        false
+    );
+    string motion("mesh type " + type);
+    string file("the solver's mesh");
+    if (io.typeHeaderOk<IOdictionary>(true))
+    {
+        const IOdictionary dict(io);
+        file = dict.objectPath().c_str();
+        motion = "dynamicFvMesh " + dict.getOrDefault<word>("dynamicFvMesh", type);
+        for (const word key : {"motionSolver", "solver", "solidBodyMotionFunction", "cellZone"})
+        {
+            if (dict.found(key) && !dict.isDict(key))
+            {
+                motion += ", " + key + " " + dict.get<word>(key);
+            }
+        }
+    }
+    FatalErrorInFunction
+        << "cloud " << cloudName << ": a moving or changing mesh is not"
+        << " supported (" << motion.c_str() << " in " << file.c_str() << "): the"
+        << " cloud's wall search, near-wall band and wall-distance bounds are"
+        << " built on the mesh's first geometry. Track the parcels in a"
+        << " stationary mesh (for a rotor: MRF, constant/MRFProperties, whose"
+        << " limits the log states) or on a frozen field of one time of this"
+        << " run (ipeAddCloud -frozen, ipeParcelFoam)" << exit(FatalError);
+}
+
+
 void Foam::ipeCloudChecks::statements
 (
     const fvMesh& mesh,
@@ -202,6 +256,8 @@ void Foam::ipeCloudChecks::statements
     const dictionary& subModels
 )
 {
+    meshMotion(mesh, cloudName);
+
     if (solution.steadyState())
     {
         Info<< "ipe: steady mode: every evolution tracks a fresh cloud for up to"
@@ -216,6 +272,24 @@ void Foam::ipeCloudChecks::statements
             << " parcels' translation is kept in its plane (as for"
             << " OpenFOAM's kinematic parcels), their orientation and rotation"
             << " stay 3-D" << nl << endl;
+    }
+    wordList mirrors;
+    for (const polyPatch& pp : mesh.boundaryMesh())
+    {
+        if (isA<wedgePolyPatch>(pp) || pp.type() == "symmetry" || pp.type() == "symmetryPlane")
+        {
+            mirrors.append(pp.name());
+        }
+    }
+    if (mirrors.size())
+    {
+        // doc/user-guide.md §3.1: a mirror image of a spheroid with its
+        // inclusion is the same body reoriented (ipe_quat_transform)
+        Info<< "ipe: parcels reaching the symmetry or wedge patch(es) " << mirrors
+            << " are reflected (position, U, orientation, angular velocity):"
+            << " exact for a flow mirror symmetric about the patch; a wedge"
+            << " reverses a parcel's swirl, so a swirling axisymmetric flow"
+            << " needs a 3-D sector with a rotational cyclic" << nl << endl;
     }
 
     // Rotating zones: the cloud moves in the mesh's (stationary) frame with

@@ -74,10 +74,18 @@ public:
         const bool interception
     );
 
+    //- Refuse a moving or changing mesh (a dynamicFvMesh other than
+    //  staticFvMesh), naming its motion from constant/dynamicMeshDict: the
+    //  wall search, the near-wall band and the parcels' wall-distance
+    //  bounds are built on the mesh's first geometry
+    static void meshMotion(const fvMesh& mesh, const word& cloudName);
+
     //- Say once what the cloud sees of the flow: steady mode, a 2-D mesh,
-    //  active MRF zones (constant/MRFProperties), a turbulent flow
+    //  wedge and symmetry patches (parcels reflected), active MRF zones
+    //  (constant/MRFProperties), a turbulent flow
     //  (constant/turbulenceProperties): RAS, or LES, under which a
-    //  dispersion model (subModels.dispersionModel) is refused
+    //  dispersion model (subModels.dispersionModel) is refused; a moving
+    //  mesh is refused (meshMotion)
     static void statements
     (
         const fvMesh& mesh,
