@@ -174,7 +174,7 @@ static int run_ensemble(const cfg *c, const run_setup *r, ensemble *e, char *err
         for (long k = 0; k < c->n_steps; ++k) {
             double xi[IPE_BROWNIAN_NXI], R[9], dx[3], dxb[3];
             ipe_state s1;
-            ipe_counters cnt = {0, 0, 0};
+            ipe_counters cnt = {0};
             st = ipe_step_apply(ipe_step_etd2, b, model, &f, e->h, &s, &s1, NULL, &cnt);
             ipe_random_normals(&rng, xi, IPE_BROWNIAN_NXI);
             if (st >= 0) {

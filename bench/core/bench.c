@@ -382,7 +382,7 @@ int main(int argc, char **argv)
             ipe_fluid f;
             ipe_state s = c.s0, s1;
             ipe_error err;
-            ipe_counters cnt = {0, 0, 0};
+            ipe_counters cnt = {0};
             double c0, cpu;
             long n = 0;
             ipe_scene_sample(&c.sc, s.x, 0.0, &f);

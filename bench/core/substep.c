@@ -69,7 +69,7 @@ int main(int argc, char **argv)
     ipe_control c;
     ipe_control_default(&c, &b);
     c.step = t;
-    ipe_counters cnt = {0, 0, 0};
+    ipe_counters cnt = {0};
     if (!strcmp(argv[2], "step")) {
         ipe_state s1;
         ipe_error e;

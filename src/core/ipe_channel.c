@@ -131,7 +131,7 @@ int ipe_channel_deposition(const ipe_body *b, ipe_model model, const ipe_step_ty
     ipe_brownian_coeffs bc;
     bc.h = 0.0;              /* none prepared yet */
     double upper_time = 0.0; /* particle-time spent in the upper half, for the concentration */
-    ipe_counters cnt = {0, 0, 0};
+    ipe_counters cnt = {0};
 
     for (int i = 0; i < p->n; ++i) {
         uint64_t rng = ipe_random_mix(p->seed ^ (0x9E3779B97F4A7C15ull * (uint64_t)(i + 1)));

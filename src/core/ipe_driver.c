@@ -92,6 +92,10 @@ static void counters_add(ipe_counters *a, const ipe_counters *d)
     a->rhs += d->rhs;
     a->steps += d->steps;
     a->rejects += d->rejects;
+    if (d->steps > 0) {
+        a->re = d->re;
+    }
+    a->re_max = d->re_max > a->re_max ? d->re_max : a->re_max;
 }
 
 /* One accepted sub-step of at most h_left from *s at time t. The step extends its fluid sample
@@ -155,7 +159,7 @@ int ipe_driver_advance(const ipe_driver_run *r, double t, double tau, ipe_state 
     double done = 0.0, h = tau, h_taken = 0.0;
     long guard = 0;
     while (done < tau) {
-        ipe_counters d = {0, 0, 0};
+        ipe_counters d = {0};
         const double left = tau - done;
         const int st = substep(r->sc, r->c, r->b, r->o, t + done, left, &h, &h_taken, s, &d);
         counters_add(&r->res->cnt, &d);
@@ -255,7 +259,7 @@ static int driver_step(ipe_driver_run *r, double t, double h_left, double *h, do
             }
         }
     }
-    ipe_counters d = {0, 0, 0};
+    ipe_counters d = {0};
     const int st = substep(r->sc, r->c, r->b, r->o, t, h_left, h, h_taken, s, &d);
     counters_add(&r->res->cnt, &d);
     if (st < 0) {

@@ -6,6 +6,7 @@
 
 #include "ipe_linalg.h"
 #include "ipe_quat.h"
+#include "ipe_scales.h"
 #include "ipe_status.h"
 
 #include <math.h>
@@ -191,6 +192,8 @@ int ipe_evolve_step(const ipe_control *c, const ipe_body *b, const ipe_fluid *f,
     }
     if (cnt) {
         ++cnt->steps;
+        cnt->re = ipe_scales_reynolds(b, f, s);
+        cnt->re_max = cnt->re > cnt->re_max ? cnt->re : cnt->re_max;
     }
     *h_taken = trial;
     *s = s1;

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later
  *
- * ipe_scales.c - response times, Stokes number and model choice (see ipe_scales.h).
+ * ipe_scales.c - response times, Stokes and Reynolds numbers and model choice (see ipe_scales.h).
  */
 #include "ipe_scales.h"
 
@@ -32,6 +32,55 @@ int ipe_scales_compute(const ipe_body *b, const ipe_fluid *f, ipe_scales *out)
 double ipe_scales_stokes(const ipe_body *b, double mu, double u0, double L0)
 {
     return b->rho_p * b->d_eq * b->d_eq * u0 / (18.0 * mu * L0);
+}
+
+double ipe_scales_reynolds(const ipe_body *b, const ipe_fluid *f, const ipe_state *s)
+{
+    if (!(f->mu > 0.0)) {
+        return 0.0;
+    }
+    double u[3];
+    ipe_fluid_velocity(f, s->x, u);
+    for (int i = 0; i < 3; ++i) {
+        u[i] -= s->v[i];
+    }
+    return f->rho * sqrt(ipe_dot3(u, u)) * b->d_eq / f->mu;
+}
+
+int ipe_scales_reynolds_bin(double re)
+{
+    if (re < IPE_RE_LOW) {
+        return 0;
+    }
+    const double k = 1.0 + floor(IPE_RE_PER_DECADE * log10(re / IPE_RE_LOW));
+    return k < IPE_RE_BINS - 1 ? (int)k : IPE_RE_BINS - 1; /* NaN fails k < ... */
+}
+
+double ipe_scales_reynolds_bin_upper(int k)
+{
+    return k >= IPE_RE_BINS - 1 ? INFINITY : IPE_RE_LOW * pow(10.0, (double)k / IPE_RE_PER_DECADE);
+}
+
+double ipe_scales_reynolds_quantile(const long hist[IPE_RE_BINS], double re_max, double p)
+{
+    long n = 0;
+    for (int k = 0; k < IPE_RE_BINS; ++k) {
+        n += hist[k];
+    }
+    if (n == 0) {
+        return 0.0;
+    }
+    const long rank = (long)ceil(p * (double)n); /* 1-based rank of the quantile */
+    long below = 0;
+    int k = 0;
+    for (; k < IPE_RE_BINS - 1; ++k) {
+        below += hist[k];
+        if (below >= rank) {
+            break;
+        }
+    }
+    const double upper = ipe_scales_reynolds_bin_upper(k);
+    return upper < re_max ? upper : re_max;
 }
 
 double ipe_scales_sphere_terminal_velocity(const ipe_body *b, double rho, const ipe_fluid *f)

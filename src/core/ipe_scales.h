@@ -9,6 +9,7 @@
 #include "ipe_body.h"
 #include "ipe_dynamics.h"
 #include "ipe_fluid.h"
+#include "ipe_state.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -35,6 +36,31 @@ double ipe_scales_stokes(const ipe_body *b, double mu, double u0, double L0);
  * mass, b->p.rho_e for the homogeneous particle whose v_t scales t_hat = t v_t / d_eq
  * (doc/model.md §6). Needs f->mu > 0. */
 double ipe_scales_sphere_terminal_velocity(const ipe_body *b, double rho, const ipe_fluid *f);
+
+/* Particle Reynolds number Re_p = rho |u(x_G) - v_G| d_eq / mu of state s in fluid f, u(x_G)
+ * the linear extension of the sample (ipe_fluid_velocity): the slip that Stokes drag (Eq. 35)
+ * assumes creeping, measured on the volume-equivalent sphere as drag correlations for
+ * non-spherical particles do (doc/model.md §3). 0 in vacuum (mu = 0). */
+double ipe_scales_reynolds(const ipe_body *b, const ipe_fluid *f, const ipe_state *s);
+
+/* A fixed log-spaced histogram of Re_p (the same bins for every caller and processor, so that
+ * counts add exactly): bin 0 holds [0, IPE_RE_LOW), bins 1 .. IPE_RE_BINS - 2 are
+ * IPE_RE_PER_DECADE per decade from IPE_RE_LOW, the last bin holds the rest. */
+#define IPE_RE_PER_DECADE 16
+#define IPE_RE_LOW        1e-6
+#define IPE_RE_BINS       (2 + 12 * IPE_RE_PER_DECADE) /* up to 1e6 */
+
+/* The bin of re >= 0 (a NaN goes to the last bin). */
+int ipe_scales_reynolds_bin(double re);
+
+/* The upper edge of bin k [-] (INFINITY for the last bin). */
+double ipe_scales_reynolds_bin_upper(int k);
+
+/* The p-quantile (0 < p <= 1) of the values counted in hist[IPE_RE_BINS], whose largest is
+ * re_max: the upper edge of the bin that holds the ceil(p n)-th smallest value, or re_max if
+ * smaller, so an upper bound within one bin (10^(1/IPE_RE_PER_DECADE) = 1.155) of the exact
+ * quantile. 0 if hist is empty. */
+double ipe_scales_reynolds_quantile(const long hist[IPE_RE_BINS], double re_max, double p);
 
 /* The cheapest model whose estimated relative error is below tol for a scene whose fastest
  * fluid time scale is t_scale [s] (the flow time step, or 1/|L|): the inertia-free model

@@ -48,11 +48,15 @@ typedef struct {
     double w[3];  /* angular velocity [rad s^-1] */
 } ipe_error;
 
-/* Work counters, accumulated (never reset by the library). */
+/* Work counters, accumulated (never reset by the library). ipe_evolve_step also records the
+ * particle Reynolds number of each accepted sub-step (ipe_scales_reynolds at its start state):
+ * the drag is Stokes drag, valid for Re_p << 1 (doc/model.md §3), and the caller reports it. */
 typedef struct {
-    long rhs;     /* right-hand-side evaluations */
-    long steps;   /* accepted steps */
-    long rejects; /* rejected steps */
+    long rhs;      /* right-hand-side evaluations */
+    long steps;    /* accepted steps */
+    long rejects;  /* rejected steps */
+    double re;     /* Re_p at the start of the last accepted sub-step [-] */
+    double re_max; /* largest Re_p of an accepted sub-step [-] */
 } ipe_counters;
 
 typedef struct {

@@ -72,7 +72,7 @@ static void brownian_step(const ipe_body *b, ipe_model model, const ipe_fluid *f
 {
     double xi[IPE_BROWNIAN_NXI];
     ipe_state s1;
-    ipe_counters cnt = {0, 0, 0};
+    ipe_counters cnt = {0};
     assert_int_equal(ipe_step_apply(ipe_step_etd2, b, model, f, h, &p->s, &s1, NULL, &cnt), 0);
     ipe_random_normals(st, xi, IPE_BROWNIAN_NXI);
     ipe_brownian_coeffs c;

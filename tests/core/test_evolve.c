@@ -236,7 +236,7 @@ static void test_error_falls_with_tolerance(void **state)
         c.atol_x = rtol[k] * 1e-3 * b.a[2];
         c.atol_th = rtol[k] * 1e-3;
         ipe_state s = s0;
-        ipe_counters cnt = {0, 0, 0};
+        ipe_counters cnt = {0};
         assert_int_equal(ipe_evolve_apply(&c, &b, &f, T, NULL, &s, &cnt), IPE_SUCCESS);
         double e[3];
         for (int i = 0; i < 3; ++i) {
@@ -266,7 +266,7 @@ static void test_apply_bookkeeping(void **state)
     ipe_state s;
     memset(&s, 0, sizeof s);
     ipe_quat_from_euler(-M_PI / 4, 0.0, 0.0, s.q);
-    ipe_counters cnt = {0, 0, 0};
+    ipe_counters cnt = {0};
     assert_int_equal(ipe_evolve_apply(&c, &b, &f, 0.01, NULL, &s, &cnt), IPE_SUCCESS);
     assert_int_equal(cnt.steps, 34);
     assert_int_equal(cnt.rhs, 2 * 34);

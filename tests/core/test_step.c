@@ -384,7 +384,7 @@ static void test_etd3_against_references(void **state)
     ipe_control c;
     ipe_state s3 = at_rest(-M_PI / 4, 0.0, 0.0), s2 = s3, sd = s3, se = s3;
     const ipe_state s0 = s3;
-    ipe_counters n3 = {0, 0, 0}, n2 = {0, 0, 0}, nd = {0, 0, 0};
+    ipe_counters n3 = {0}, n2 = {0}, nd = {0};
     ipe_control_default(&c, &b);
     ipe_control_set_rtol(&c, &b, 1e-8);
     c.step = ipe_step_etd3;

@@ -435,7 +435,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     memset(&out, 0x5A, sizeof out);
     memcpy(&out_before, &out, sizeof out);
     ipe_error err;
-    ipe_counters cnt = {0, 0, 0};
+    ipe_counters cnt = {0};
     const int pst = ipe_step_apply(t, &b, model, &f, h, &s, &out, &err, &cnt);
     const int bad_args =
         !t || !(h > 0.0) || !isfinite(h) || (int)model < 0 || (int)model >= IPE_N_MODELS;

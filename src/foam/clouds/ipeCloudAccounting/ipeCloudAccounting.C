@@ -38,7 +38,10 @@ Foam::ipeCloudAccounting::ipeCloudAccounting
     removed_(typeNames_.size(), 0),
     escapedOnPatch_(patchNames_.size(), 0),
     typeMap_(),
-    work_{0, 0, 0},
+    work_{},
+    reHist_(IPE_RE_BINS*typeNames_.size(), 0),
+    reMax_(typeNames_.size(), scalar(0)),
+    reWarned_(typeNames_.size(), false),
     stepsReported_(0),
     busiestSum_(0),
     allSum_(0)
@@ -163,6 +166,53 @@ Foam::string Foam::ipeCloudAccounting::canonical(const dictionary& dict)
 }
 
 
+void Foam::ipeCloudAccounting::reportReynolds
+(
+    const word& cloudName,
+    const labelList& hist
+)
+{
+    scalarList reMax(reMax_);
+    Pstream::listCombineGather(reMax, maxEqOp<scalar>());
+    Pstream::listCombineScatter(reMax);
+
+    const label one = ipe_scales_reynolds_bin(1);
+    forAll(typeNames_, i)
+    {
+        long h[IPE_RE_BINS];
+        long n = 0, above = 0;
+        for (label k = 0; k < IPE_RE_BINS; ++k)
+        {
+            h[k] = hist[i*IPE_RE_BINS + k];
+            n += h[k];
+            above += k >= one ? h[k] : 0;
+        }
+        if (n == 0)
+        {
+            continue;
+        }
+        const scalar p99 = ipe_scales_reynolds_quantile(h, reMax[i], 0.99);
+        const scalar frac = scalar(above)/scalar(n);
+        Info<< "        Re_p " << typeNames_[i] << ": max " << reMax[i]
+            << ", 99th percentile <= " << p99 << ", " << 100*frac
+            << " % of " << n << " sub-steps at Re_p >= 1" << nl;
+        if (frac > 0.01 && !reWarned_[i])
+        {
+            reWarned_[i] = true;
+            WarningInFunction
+                << "Cloud " << cloudName << ", particle type " << typeNames_[i]
+                << ": " << above << " of its " << n << " sub-steps ("
+                << 100*frac << " %) have a particle Reynolds number"
+                << " Re_p = rho |u - v| d_eq / mu >= 1 (max " << reMax[i]
+                << "): the drag is Stokes drag (creeping flow, Re_p << 1),"
+                << " which underestimates it there (by 15 % at Re_p = 1, by"
+                << " a factor 1.7 at 10, Schiller-Naumann). See doc/model.md"
+                << " section 3" << endl;
+        }
+    }
+}
+
+
 void Foam::ipeCloudAccounting::writeStatus
 (
     const Time& time,
@@ -209,7 +259,9 @@ void Foam::ipeCloudAccounting::reset()
     {
         *l = 0;
     }
-    work_ = ipe_counters{0, 0, 0};
+    work_ = ipe_counters{};
+    reHist_ = 0;
+    reMax_ = 0;
     stepsReported_ = 0;
 }
 

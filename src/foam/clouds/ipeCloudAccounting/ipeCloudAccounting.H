@@ -15,6 +15,14 @@ Description
     deposits and escapes; the integrator's work and, in parallel, the load
     balance.
 
+    Per type the particle Reynolds number of every sub-step since the run
+    started (ipe_scales_reynolds, on d_eq: doc/model.md §3), counted in the
+    core's fixed log-spaced histogram (16 bins a decade, ipe_scales.h),
+    which adds exactly over the processors: its maximum and its 99th
+    percentile (an upper bound within 15 %) are reported, serial and in
+    parallel alike, and a type more than 1 % of whose sub-steps have
+    Re_p >= 1, where Stokes drag no longer holds, is warned of once.
+
     The counts since the start of the run are kept in the cloud's output
     properties (uniform/lagrangian/<cloud>/<cloud>OutputProperties, entry
     ipe) and read back on restart, with the list of type names, by which
@@ -42,6 +50,9 @@ SourceFiles
 #include "polyBoundaryMesh.H"
 #include "IOdictionary.H"
 #include "ipe_evolve.h"
+#include "ipe_scales.h"
+#include "scalarList.H"
+#include "boolList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -78,6 +89,12 @@ class ipeCloudAccounting
         //- Integrator work on this processor (rhs, sub-steps, rejections)
         ipe_counters work_;
 
+        //- Re_p per type on this processor: histogram (IPE_RE_BINS a type)
+        //  and maximum; whether the type was warned of
+        labelList reHist_;
+        scalarList reMax_;
+        boolList reWarned_;
+
         //- Load balance in parallel: this processor's sub-steps at the last
         //  report, and since the start the sum over the steps of the busiest
         //  processor's sub-steps and of all processors' (their ratio bounds
@@ -97,6 +114,10 @@ class ipeCloudAccounting
         //- A type's dictionary as one line, numbers to 17 digits (as
         //  recorded in the output properties, whatever writePrecision is)
         static string canonical(const dictionary& dict);
+
+        //- Report Re_p per type from the histograms summed over the
+        //  processors, warn of a type beyond Stokes drag
+        void reportReynolds(const word& cloudName, const labelList& hist);
 
         //- The one-line status file postProcessing/<cloud>/status
         void writeStatus
@@ -152,6 +173,13 @@ public:
             ipe_counters& work()
             {
                 return work_;
+            }
+
+            //- A sub-step of type ptype with particle Reynolds number re
+            void countReynolds(const label ptype, const scalar re)
+            {
+                ++reHist_[ptype*IPE_RE_BINS + ipe_scales_reynolds_bin(re)];
+                reMax_[ptype] = max(reMax_[ptype], re);
             }
 
             //- Start from zero (each steady-mode evolution tracks a fresh

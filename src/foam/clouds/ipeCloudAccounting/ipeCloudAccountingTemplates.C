@@ -92,6 +92,7 @@ void Foam::ipeCloudAccounting::report(const CloudType& cloud)
     labelList escapedOnPatch(escapedOnPatch_);
     labelList work({label(work_.steps), label(work_.rhs), label(work_.rejects)});
     // each processor's sub-steps of this step
+    labelList reHist(reHist_);
     labelList stepsOf(Pstream::nProcs(), 0);
     stepsOf[Pstream::myProcNo()] = label(work_.steps) - stepsReported_;
     stepsReported_ = label(work_.steps);
@@ -99,7 +100,7 @@ void Foam::ipeCloudAccounting::report(const CloudType& cloud)
     sumOverProcessors
     ({
         &inFlight, &impaction, &interception, &depositedOnPatch, &injected,
-        &escaped, &removed, &escapedOnPatch, &work, &stepsOf
+        &escaped, &removed, &escapedOnPatch, &work, &reHist, &stepsOf
     });
     forAll(injected, i)
     {
@@ -168,6 +169,7 @@ void Foam::ipeCloudAccounting::report(const CloudType& cloud)
         << " deposit(s) by interception touch no face)" << nl;
     Info<< "        integrator: " << work[0] << " sub-steps, " << work[1]
         << " rhs evaluations, " << work[2] << " rejections" << nl;
+    reportReynolds(cloud.name(), reHist);
     if (Pstream::parRun())
     {
         // The step's sub-steps on the busiest processor against all: the

@@ -310,6 +310,9 @@ public:
             inline void countEscaped(const label ptype, const label patchi);
             inline void countRemoved(const label ptype);
 
+            //- A sub-step of type ptype had particle Reynolds number re
+            inline void countReynolds(const label ptype, const scalar re);
+
             //- One sub-step starts in cell celli (writeSubSteps)
             inline void countSubStep(const label celli);
 

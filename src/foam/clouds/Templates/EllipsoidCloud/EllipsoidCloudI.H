@@ -115,6 +115,17 @@ inline void Foam::EllipsoidCloud<CloudType>::countRemoved(const label ptype)
 
 
 template<class CloudType>
+inline void Foam::EllipsoidCloud<CloudType>::countReynolds
+(
+    const label ptype,
+    const scalar re
+)
+{
+    accounting_.countReynolds(ptype, re);
+}
+
+
+template<class CloudType>
 inline void Foam::EllipsoidCloud<CloudType>::countSubStep(const label celli)
 {
     if (subSteps_.valid())

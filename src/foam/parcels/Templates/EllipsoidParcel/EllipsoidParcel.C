@@ -380,6 +380,7 @@ bool Foam::EllipsoidParcel<ParcelType>::move
               + Foam::name(p.cell()) + ", t = " + cloud.db().time().timeName()
             );
         }
+        cloud.countReynolds(ptype_, cloud.work().re);
         hNext_ = h;
         for (direction i = 0; i < 3; ++i)
         {
