@@ -12,6 +12,10 @@ tests' checks and bench/cloud). Standard library only.
       and the final per-patch lines as "patch NAME DEPOSITED ESCAPED"
   cloudRecords.py steps LOG
       the per-step type lines "TIME TYPE: counts" (to compare two runs)
+  cloudRecords.py reynolds LOG
+      the particle Reynolds number lines of the last accounting block,
+      "reynolds TYPE MAX P99 PERCENT" (4 digits), and "warned TYPE" for each
+      type the log warns of (Re_p >= 1 in more than 1 % of its sub-steps)
   cloudRecords.py recount CASE TIME
       independent recount from CASE/TIME/lagrangian/ipeCloud (fate,
       depositPatch) and the patchPostProcessing records: prints
@@ -56,6 +60,8 @@ def patch_names(case):
 TYPE_LINE = re.compile(
     r"^\s{8}(\S+): (\d+) = (\d+) \+ (\d+) \((\d+) \+ (\d+)\) \+ (\d+) \+ (\d+)\s*$")
 PATCH_LINE = re.compile(r"^\s{8}patch (\S+): deposited (\d+), escaped (\d+)\s*$")
+RE_LINE = re.compile(r"^\s{8}Re_p (\S+): max (\S+), 99th percentile <= (\S+), (\S+) % of"
+                     r" sub-steps at Re_p >= 1\s*$")
 
 
 def parse_log(log):
@@ -80,7 +86,7 @@ def parse_log(log):
                 patches[m.group(1)] = (int(m.group(2)), int(m.group(3)))
                 continue
             if line.strip().startswith(("integrator:", "OpenFOAM's counts above:",
-                                        "load balance:")):
+                                        "load balance:")) or RE_LINE.match(line):
                 continue
             if line.startswith("        "):
                 raise ValueError("%s: unparsed accounting line: %r" % (log, line))
@@ -121,6 +127,25 @@ def cmd_accounting(log, ninj, nblocks=None):
     for p, (d, e) in sorted(patches.items()):
         print("patch %s %d %d" % (p, d, e))
     return 1 if bad else 0
+
+
+def cmd_reynolds(log):
+    last = {}
+    warned = []
+    for line in open(log):
+        if line.startswith("    ipe: injected = in flight"):
+            last = {}
+        m = RE_LINE.match(line)
+        if m:
+            last[m.group(1)] = m.groups()[1:]
+        m = re.match(r"^\s*Cloud \S+, particle type (\S+): \d+ % of its sub-steps", line)
+        if m:
+            warned.append(m.group(1))
+    for name, v in last.items():
+        print("reynolds", name, *v)
+    for name in warned:
+        print("warned", name)
+    return 0 if last else 1
 
 
 def cmd_steps(log):
@@ -257,7 +282,7 @@ def cmd_compare(ca, cb, *times):
 
 
 if __name__ == "__main__":
-    cmds = {"accounting": cmd_accounting, "steps": cmd_steps,
+    cmds = {"accounting": cmd_accounting, "steps": cmd_steps, "reynolds": cmd_reynolds,
             "recount": cmd_recount, "compare": cmd_compare}
     if len(sys.argv) < 2 or sys.argv[1] not in cmds:
         sys.exit(__doc__)

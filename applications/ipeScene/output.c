@@ -205,6 +205,9 @@ void print_summary(FILE *fp, const cfg *c, const run_setup *r, const ipe_run_res
     fprintf(fp, "steps = %ld\nrejects = %ld\nrhs = %ld\nsteps_locate = %ld\nrhs_locate = %ld\n",
             res->cnt.steps, res->cnt.rejects, res->cnt.rhs, res->cnt_locate.steps,
             res->cnt_locate.rhs);
+    /* the drag is Stokes drag: Re_p << 1 (doc/model.md §3) */
+    fprintf(fp, "re_p_max = %.6g   # max over sub-steps of rho |u - v| d_eq / mu\n",
+            res->cnt.re_max);
     fprintf(fp, "cpu = %.4f s\n", cpu);
 }
 

@@ -176,7 +176,13 @@ void Foam::ipeCloudAccounting::reportReynolds
     Pstream::listCombineGather(reMax, maxEqOp<scalar>());
     Pstream::listCombineScatter(reMax);
 
+    // 4 digits: a parcel crossing to another processor splits a sub-step,
+    // so the counts (not the maximum) differ by a few in parallel; the
+    // printed figures do not
+    const auto fmt = [](const scalar x) { return word::printf("%.4g", x); };
     const label one = ipe_scales_reynolds_bin(1);
+    boolList warn(typeNames_.size(), false);
+    scalarList percent(typeNames_.size(), scalar(0));
     forAll(typeNames_, i)
     {
         long h[IPE_RE_BINS];
@@ -193,17 +199,23 @@ void Foam::ipeCloudAccounting::reportReynolds
         }
         const scalar p99 = ipe_scales_reynolds_quantile(h, reMax[i], 0.99);
         const scalar frac = scalar(above)/scalar(n);
-        Info<< "        Re_p " << typeNames_[i] << ": max " << reMax[i]
-            << ", 99th percentile <= " << p99 << ", " << 100*frac
-            << " % of " << n << " sub-steps at Re_p >= 1" << nl;
-        if (frac > 0.01 && !reWarned_[i])
+        Info<< "        Re_p " << typeNames_[i] << ": max " << fmt(reMax[i])
+            << ", 99th percentile <= " << fmt(p99) << ", " << fmt(100*frac)
+            << " % of sub-steps at Re_p >= 1" << nl;
+        warn[i] = frac > 0.01 && !reWarned_[i];
+        percent[i] = 100*frac;
+    }
+    // After the report's lines
+    forAll(typeNames_, i)
+    {
+        if (warn[i])
         {
             reWarned_[i] = true;
             WarningInFunction
                 << "Cloud " << cloudName << ", particle type " << typeNames_[i]
-                << ": " << above << " of its " << n << " sub-steps ("
-                << 100*frac << " %) have a particle Reynolds number"
-                << " Re_p = rho |u - v| d_eq / mu >= 1 (max " << reMax[i]
+                << ": " << label(percent[i] + 0.5) << " % of its sub-steps"
+                << " have a particle Reynolds number"
+                << " Re_p = rho |u - v| d_eq / mu >= 1 (max " << fmt(reMax[i])
                 << "): the drag is Stokes drag (creeping flow, Re_p << 1),"
                 << " which underestimates it there (by 15 % at Re_p = 1, by"
                 << " a factor 1.7 at 10, Schiller-Naumann). See doc/model.md"

@@ -169,7 +169,6 @@ void Foam::ipeCloudAccounting::report(const CloudType& cloud)
         << " deposit(s) by interception touch no face)" << nl;
     Info<< "        integrator: " << work[0] << " sub-steps, " << work[1]
         << " rhs evaluations, " << work[2] << " rejections" << nl;
-    reportReynolds(cloud.name(), reHist);
     if (Pstream::parRun())
     {
         // The step's sub-steps on the busiest processor against all: the
@@ -184,6 +183,8 @@ void Foam::ipeCloudAccounting::report(const CloudType& cloud)
             << (busiestSum_ > 0 ? allSum_/busiestSum_ : scalar(1))
             << " from the particle work" << nl;
     }
+
+    reportReynolds(cloud.name(), reHist);
 
     writeStatus
     (
