@@ -7,7 +7,9 @@ counts its pixels by class:
   - per particle type k: the hue of bin/ipeRender.py's PALETTE[k] within 15
     degrees, saturation >= 0.35, value >= 0.2 (glyphs shaded by the lights),
     outside the legend's strip (the right 15 % of the picture, where the
-    legend shows every type's colour whether or not a deposit is drawn);
+    legend shows every type's colour whether or not a deposit is drawn) and
+    the orientation axes' corner (left 15 %, bottom 25 %: red, green and
+    yellow arrows);
   - distinct colours in all.
 Passes (exit 0) when the wall is there, at least 100 pixels have one type's
 colour, and there are at least 50 distinct colours; prints the counts."""
@@ -66,14 +68,14 @@ def main(path):
     w, h, rows = read_png(path)
     hues = [colorsys.rgb_to_hsv(*c)[0] for c in PALETTE]
     colours, wall, types = set(), 0, [0] * len(PALETTE)
-    for row in rows:
+    for y, row in enumerate(rows):
         for x, (r, g, b) in enumerate(row):
             colours.add((r, g, b))
             hi, lo = max(r, g, b), min(r, g, b)
             if hi - lo <= 24 and 40 < hi < 250:
                 wall += 1
                 continue
-            if x >= 0.85 * w:
+            if x >= 0.85 * w or (x < 0.15 * w and y >= 0.75 * h):
                 continue
             hh, s, v = colorsys.rgb_to_hsv(r / 255, g / 255, b / 255)
             if s < 0.35 or v < 0.2:
