@@ -3,9 +3,10 @@
 
 The case's wall patches (every patch of type wall in constant/polyMesh/boundary)
 semi-transparent, and the cloud's deposited parcels (fate 1 impaction, 2
-interception) at one time: each a glyph along its body axis (the cloud's
-written field `axis`, the body's e1 in the lab frame), coloured by particle
-type (`ptype`, the index into ipe.types), with a legend naming the types.
+interception) at one time: each fibre a cylinder along its body axis (the
+cloud's written field `axis`, the body's e1 in the lab frame), each sphere
+(lambda 1) a sphere, coloured by particle type (`ptype`, the index into
+ipe.types), with a legend naming the types.
 Read by ParaView's OpenFOAM reader: v1912 writes lagrangian/<cloud>/positions
 in the pre-barycentric form "(x y z) celli", which the reader takes with
 "positions without extra data" on. In-flight parcels are not drawn.
@@ -56,30 +57,40 @@ def wall_patches(case):
     return [m.group(1) for m in re.finditer(r"(\S+)\s*\{[^}]*\btype\s+wall\s*;", text)]
 
 
-def type_names(case):
-    """ipe.types of constant/ipeCloudProperties, in their order (ptype)."""
+def particle_types(case):
+    """[(name, lambda)] of ipe.types in constant/ipeCloudProperties, in their
+    order (ptype)."""
     path = os.path.join(case, "constant/ipeCloudProperties")
     text = re.sub(r"//[^\n]*|/\*.*?\*/", " ", open(path).read(), flags=re.S)
     m = re.search(r"\btypes\s*\{", text)
     if not m:
         return []
-    names, depth, i, word = [], 1, m.end(), ""
+    out, depth, i, word, body = [], 1, m.end(), "", ""
     while i < len(text) and depth > 0:
         c = text[i]
+        if depth >= 2:
+            body += c
         if c == "{":
             if depth == 1 and word.strip():
-                names.append(word.split()[-1])
+                out.append([word.split()[-1], ""])
+                body = ""
             depth += 1
             word = ""
         elif c == "}":
             depth -= 1
+            if depth == 1 and out:
+                out[-1][1] = body
             word = ""
         elif c == ";":
             word = ""
         else:
             word += c
         i += 1
-    return names
+    types = []
+    for name, body in out:
+        lam = re.search(r"\blambda\s+([-+0-9.eE]+)\s*;", body)
+        types.append((name, float(lam.group(1)) if lam else 0.0))
+    return types
 
 
 def blocks(data):
@@ -114,7 +125,8 @@ def main():
     walls = wall_patches(case)
     if not walls:
         sys.exit("ipeRender: %s: no patch of type wall" % case)
-    names = type_names(case)
+    types = particle_types(case)
+    names = [n for n, _ in types]
 
     mesh = OpenFOAMReader(FileName=foam)
     mesh.MeshRegions = ["patch/" + w for w in walls]
@@ -130,11 +142,15 @@ def main():
     nAll = sum(b.GetNumberOfPoints() for b in blocks(servermanager.Fetch(cloud)))
 
     # the types drawn, and each one's colour index: -1 for the others
-    shown = [k for k, n in enumerate(names) if not a.types or re.search(a.types, n)]
+    # fibres first, then spheres (lambda 1), each drawn by its own glyph
+    shown = sorted((k for k, n in enumerate(names) if not a.types or re.search(a.types, n)),
+                   key=lambda k: (types[k][1] == 1, k))
+    nFibres = sum(1 for k in shown if types[k][1] != 1)
     if a.types and not shown:
         sys.exit("ipeRender: no type matches %r (types: %s)" % (a.types, " ".join(names)))
     if not names:
         shown = list(range(len(PALETTE)))  # ptype as it is
+        nFibres = len(shown)
     sel = PythonCalculator(Input=cloud, ArrayName="shown", Expression=" + ".join(
         ["-1 + 0 * fate"] + ["(ptype == %d) * %d" % (s, k + 1) for k, s in enumerate(shown)]))
     dep = Threshold(Input=sel)
@@ -179,24 +195,34 @@ def main():
 
     drawn = len(pts)
     if drawn:
-        gl = Glyph(Input=drawnDep, GlyphType="Cylinder")
-        gl.OrientationArray = ["POINTS", "axis"]
-        gl.ScaleArray = ["POINTS", "No scale array"]
-        gl.ScaleFactor = glyphLength
-        gl.GlyphMode = "All Points"
-        gl.GlyphType.Radius = 0.15
-        gl.GlyphType.Resolution = 12
-        # the cylinder source lies along y; the glyph filter orients x
-        gl.GlyphTransform.Rotate = [0, 0, 90]
-        gd = Show(gl, view)
-        gd.ColorArrayName = ["POINTS", "shown"]
-        gd.Ambient, gd.Diffuse = 0.35, 0.75
         lut = GetColorTransferFunction("shown")
+        for lo, hi, shape in ((0, nFibres - 1, "Cylinder"), (nFibres, len(shown) - 1, "Sphere")):
+            if hi < lo:
+                continue
+            part = Threshold(Input=drawnDep)
+            part.Scalars = ["POINTS", "shown"]
+            part.LowerThreshold, part.UpperThreshold = lo, hi
+            gl = Glyph(Input=part, GlyphType=shape)
+            gl.ScaleArray = ["POINTS", "No scale array"]
+            gl.ScaleFactor = glyphLength
+            gl.GlyphMode = "All Points"
+            if shape == "Cylinder":
+                gl.OrientationArray = ["POINTS", "axis"]
+                gl.GlyphType.Radius = 0.15
+                gl.GlyphType.Resolution = 12
+                # the cylinder source lies along y; the glyph filter orients x
+                gl.GlyphTransform.Rotate = [0, 0, 90]
+            else:
+                gl.OrientationArray = ["POINTS", "No orientation array"]
+                gl.GlyphType.Radius = 0.25
+            gd = Show(gl, view)
+            gd.ColorArrayName = ["POINTS", "shown"]
+            gd.Ambient, gd.Diffuse = 0.35, 0.75
+            gd.LookupTable = lut
         lut.InterpretValuesAsCategories = 1
         lut.Annotations = sum(([str(k), names[s] if names else "type %d" % s]
                                for k, s in enumerate(shown)), [])
         lut.IndexedColors = sum((list(PALETTE[k % len(PALETTE)]) for k in range(len(shown))), [])
-        gd.LookupTable = lut
         gd.SetScalarBarVisibility(view, True)
         sb = GetScalarBar(lut, view)
         sb.Title = "particle type"
