@@ -7,6 +7,9 @@ s = r/R, phi the azimuth from +z towards -y (e_phi = e_x ^ e_r), f = 1 - s^2:
             u_phi = A s f sin(4 phi) (A = 6 m/s): invariant under quarter
             turns and mirror symmetric about the planes phi = +-45 deg (the
             sector's sides)
+  radial    u_x = 2 U0 f, u_r = B s f (B = 0.3 m/s): axisymmetric without
+            swirl, mirror symmetric about every plane through the axis (the
+            thin wedge's sides)
 The same function on any mesh of the pipe: the frozen flow of a sector and of
 the full pipe made of its copies (Allrun)."""
 import math
@@ -14,8 +17,8 @@ import re
 import sys
 
 case, R, flow = sys.argv[1], float(sys.argv[2]), sys.argv[3]
-U0, W, A = 1.0, 4.0, 6.0
-assert flow in ("swirl", "fourFold"), flow
+U0, W, A, B = 1.0, 4.0, 6.0, 0.3
+assert flow in ("swirl", "fourFold", "radial"), flow
 
 
 def u(x, y, z):
@@ -25,6 +28,9 @@ def u(x, y, z):
         return (2.0 * U0 * f, -W * z, W * y)
     if r == 0.0:
         return (2.0 * U0 * f, 0.0, 0.0)
+    if flow == "radial":
+        ur = B * (r / R) * f
+        return (2.0 * U0 * f, ur * y / r, ur * z / r)
     phi = math.atan2(-y, z)
     ur = 0.5 * A * (r / R) * f * math.cos(4 * phi)
     uphi = A * (r / R) * f * math.sin(4 * phi)

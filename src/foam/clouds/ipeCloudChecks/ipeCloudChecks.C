@@ -197,11 +197,12 @@ void Foam::ipeCloudChecks::wallInteraction
 void Foam::ipeCloudChecks::meshMotion(const fvMesh& mesh, const word& cloudName)
 {
     // pimpleFoam's mesh is a dynamicFvMesh: staticFvMesh without a
-    // dynamicMeshDict; ipeParcelFoam's a plain fvMesh
+    // dynamicMeshDict; ipeParcelFoam's a plain fvMesh, whose ClassName
+    // declares no type() of its own: it reports polyMesh's
     const word type(static_cast<const polyMesh&>(mesh).type());
     if
     (
-        (type == fvMesh::typeName || type == "staticFvMesh")
+        (type == polyMesh::typeName || type == fvMesh::typeName || type == "staticFvMesh")
      && !mesh.moving() && !mesh.topoChanging()
     )
     {
