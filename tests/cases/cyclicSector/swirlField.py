@@ -7,9 +7,10 @@ s = r/R, phi the azimuth from +z towards -y (e_phi = e_x ^ e_r), f = 1 - s^2:
             u_phi = A s f sin(4 phi) (A = 6 m/s): invariant under quarter
             turns and mirror symmetric about the planes phi = +-45 deg (the
             sector's sides)
-  radial    u_x = 2 U0 f, u_r = B s f (B = 0.3 m/s): axisymmetric without
-            swirl, mirror symmetric about every plane through the axis (the
-            thin wedge's sides)
+  radial    u_x = 2 U0 f, u_r = B s f (B = -0.3 m/s, inwards):
+            axisymmetric without swirl, mirror symmetric about every plane
+            through the axis (the thin wedge's sides): parcels converge on
+            the axis, where the wedge's sides meet
 The same function on any mesh of the pipe: the frozen flow of a sector and of
 the full pipe made of its copies (Allrun)."""
 import math
@@ -17,7 +18,7 @@ import re
 import sys
 
 case, R, flow = sys.argv[1], float(sys.argv[2]), sys.argv[3]
-U0, W, A, B = 1.0, 4.0, 6.0, 0.3
+U0, W, A, B = 1.0, 4.0, 6.0, -0.3
 assert flow in ("swirl", "fourFold", "radial"), flow
 
 
