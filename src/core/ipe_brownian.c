@@ -7,6 +7,7 @@
 
 #include "ipe_linalg.h"
 #include "ipe_quat.h"
+#include "ipe_random.h"
 #include "ipe_status.h"
 
 #include <math.h>
@@ -211,17 +212,49 @@ int ipe_brownian_advance(const ipe_brownian_coeffs *c, const double q0[4],
     return IPE_SUCCESS;
 }
 
-double ipe_brownian_crossing(const ipe_body *b, const double q[4], const double n[3], double mu_eff,
-                             double T, double h, double d0, double d1)
+double ipe_brownian_normal_diffusivity(const ipe_body *b, const double q[4], const double n[3],
+                                       double mu_eff, double T)
 {
     double R[9], nb[3], D[3], Dr[3];
-    if (ipe_brownian_diffusivities(b, mu_eff, T, D, Dr) < 0 || !(h > 0.0)) {
+    if (ipe_brownian_diffusivities(b, mu_eff, T, D, Dr) < 0) {
         return 0.0;
     }
     ipe_quat_to_matrix_unit(q, R);
     ipe_mv3(R, n, nb);
-    const double Dn = D[0] * nb[0] * nb[0] + D[1] * nb[1] * nb[1] + D[2] * nb[2] * nb[2];
-    return exp(-fmax(d0, 0.0) * fmax(d1, 0.0) / (Dn * h));
+    return D[0] * nb[0] * nb[0] + D[1] * nb[1] * nb[1] + D[2] * nb[2] * nb[2];
+}
+
+double ipe_brownian_bridge(double d0, double d1, double Dn_h)
+{
+    if (!(Dn_h > 0.0)) {
+        return 0.0;
+    }
+    return exp(-fmax(d0, 0.0) * fmax(d1, 0.0) / Dn_h);
+}
+
+double ipe_brownian_crossing(const ipe_body *b, const double q[4], const double n[3], double mu_eff,
+                             double T, double h, double d0, double d1)
+{
+    if (!(h > 0.0)) {
+        return 0.0;
+    }
+    return ipe_brownian_bridge(d0, d1, ipe_brownian_normal_diffusivity(b, q, n, mu_eff, T) * h);
+}
+
+double ipe_brownian_h_max(const ipe_body *b, ipe_model model, double mu_eff, double T)
+{
+    double D[3], Dr[3];
+    if (model == IPE_MODEL_TRANSLATION || ipe_brownian_diffusivities(b, mu_eff, T, D, Dr) < 0) {
+        return IPE_BROWNIAN_H_UNBOUNDED;
+    }
+    return IPE_BROWNIAN_DRH_MAX / fmax(Dr[0], fmax(Dr[1], Dr[2]));
+}
+
+uint64_t ipe_brownian_stream(uint64_t particle_key, long n)
+{
+    /* "brownian" keeps the stream apart from the eddies' (ipe_eddy_key) of the same particle */
+    return ipe_random_mix(particle_key ^ 0x62726f776e69616eull ^
+                          ipe_random_mix((uint64_t)n + 0x9E3779B97F4A7C15ull));
 }
 
 int ipe_brownian_matters(const ipe_body *b, double mu_eff, double T, double U, double L, double tol,

@@ -29,6 +29,7 @@
 #include "ipe_state.h"
 
 #include <stddef.h>
+#include <stdint.h>
 
 #ifdef __cplusplus
 extern "C" {
@@ -137,6 +138,32 @@ int ipe_brownian_advance(const ipe_brownian_coeffs *c, const double q0[4],
  * §10.5); drawing a uniform number against this probability removes that bias. */
 double ipe_brownian_crossing(const ipe_body *b, const double q[4], const double n[3], double mu_eff,
                              double T, double h, double d0, double d1);
+
+/* The diffusivity n^T D n [m^2 s^-1] of body b at orientation q along the lab unit vector n in
+ * a fluid of viscosity mu_eff at temperature T (0 for mu_eff or T not positive and finite). */
+double ipe_brownian_normal_diffusivity(const ipe_body *b, const double q[4], const double n[3],
+                                       double mu_eff, double T);
+
+/* The Brownian bridge's probability exp(-d0 d1 / (D_n h)) that a Wiener path of diffusivity D_n
+ * over a step h, from distance d0 to d1 >= 0 of a plane, touched it in between: the formula of
+ * ipe_brownian_crossing for a caller that knows the ends at different times (the cloud: the
+ * start where the sub-step begins, the end where its tracking ends, doc/model.md §10.5).
+ * Dn_h = D_n h [m^2]; 0 for Dn_h <= 0. */
+double ipe_brownian_bridge(double d0, double d1, double Dn_h);
+
+/* The longest step [s] over which the frozen-axes increments keep the orientation statistics:
+ * D_r h <= IPE_BROWNIAN_DRH_MAX for the body's largest rotational diffusivity at mu_eff and T
+ * (doc/model.md §10.6: measured, D_r h = 1 errs by 5 % in <u(t).u(0)>, 0.05 by < 0.5 %). No
+ * limit (IPE_BROWNIAN_H_UNBOUNDED) where the orientation is not moved: IPE_MODEL_TRANSLATION,
+ * or mu_eff, T not positive and finite. */
+#define IPE_BROWNIAN_DRH_MAX     0.05
+#define IPE_BROWNIAN_H_UNBOUNDED 1e15
+double ipe_brownian_h_max(const ipe_body *b, ipe_model model, double mu_eff, double T);
+
+/* The random stream of a particle's n-th thermal step (n = 0, 1, ...): a pure function of the
+ * particle key (ipe_eddy_particle_key: its release point and type under the run's seed) and n,
+ * so that serial, parallel and restarted runs draw the same numbers (the cloud keeps n). */
+uint64_t ipe_brownian_stream(uint64_t particle_key, long n);
 
 /* Peclet number U L / D_max of body b (D_max its largest translational diffusivity) for a
  * scene of speed U [m s^-1] and length L [m], and whether Brownian motion can matter there:

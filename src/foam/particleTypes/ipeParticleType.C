@@ -113,7 +113,10 @@ Foam::ipeParticleType::ipeParticleType
     const dictionary& integrationDict
 )
 :
-    name_(name)
+    name_(name),
+    slip_(1),
+    brownianT_(0),
+    coeffs_()
 {
     checkKeys(dict, {"lambda", "dEq", "rho", "inclusion"});
 
@@ -244,6 +247,54 @@ Foam::ipeParticleType::ipeParticleType
 void Foam::ipeParticleType::setModel(const ipe_model model)
 {
     ipe_control_set_model(&control_, &body_, model, IPE_FLAVOUR_CLOUD);
+}
+
+
+void Foam::ipeParticleType::setBrownian(const scalar T, const scalar slip)
+{
+    brownianT_ = T;
+    slip_ = slip;
+    coeffs_.h = 0;
+}
+
+
+const ipe_brownian_coeffs& Foam::ipeParticleType::thermalCoeffs
+(
+    const scalar h,
+    const scalar muEff
+) const
+{
+    // The cache holds a pointer to the body's modes: a copied type (the
+    // cloud's copies) must not use its original's
+    const bool mine =
+        coeffs_.modes == nullptr || coeffs_.modes == &body_.modes
+     || coeffs_.modes == &body_.modes_d;
+    if
+    (
+        !mine || coeffs_.h != h || coeffs_.mu_eff != muEff
+     || coeffs_.T != brownianT_ || coeffs_.model != control_.model
+    )
+    {
+        ipeCheck
+        (
+            ipe_brownian_prepare
+            (
+                &body_, control_.model, muEff, brownianT_, h, &coeffs_
+            ),
+            "type " + name_ + ": Brownian increments over h = " + Foam::name(h)
+          + " s, mu/C_c = " + Foam::name(muEff) + " Pa s, T = "
+          + Foam::name(brownianT_) + " K"
+        );
+    }
+    return coeffs_;
+}
+
+
+Foam::scalar Foam::ipeParticleType::brownianStepLimit(const scalar muEff) const
+{
+    return brownian()
+      ? ipe_brownian_h_max(&body_, control_.model, muEff, brownianT_)
+      : IPE_BROWNIAN_H_UNBOUNDED;
 }
 
 

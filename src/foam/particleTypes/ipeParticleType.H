@@ -53,6 +53,7 @@ SourceFiles
 #include "dictionary.H"
 #include "autoPtr.H"
 #include "ipe_evolve.h"
+#include "ipe_brownian.h"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -75,6 +76,18 @@ class ipeParticleType
 
         //- Integrator control for this type
         ipe_control control_;
+
+        //- Cunningham slip factor C_c of every resistance (1: no slip;
+        //  doc/model.md §10.3): the parcel sees the viscosity mu/C_c
+        scalar slip_;
+
+        //- Gas temperature of the Brownian motion [K] (0: none)
+        scalar brownianT_;
+
+        //- The thermal increments' coefficients of the last sub-step: a
+        //  cache keyed on the step, mu/C_c, T and model (they cost more than
+        //  drawing the increments)
+        mutable ipe_brownian_coeffs coeffs_;
 
 
 public:
@@ -119,6 +132,40 @@ public:
         //  model becomes the translation model for a body whose orientation
         //  does not enter its translation (a homogeneous sphere)
         void setModel(const ipe_model model);
+
+        //- The Cunningham factor C_c of the drag (1 without slip)
+        scalar slip() const
+        {
+            return slip_;
+        }
+
+        //- Whether the type moves by Brownian motion
+        bool brownian() const
+        {
+            return brownianT_ > 0;
+        }
+
+        //- The gas temperature of its Brownian motion [K] (0: none)
+        scalar temperature() const
+        {
+            return brownianT_;
+        }
+
+        //- Set the slip factor and the Brownian motion's temperature (0:
+        //  none): the cloud's settings
+        void setBrownian(const scalar T, const scalar slip);
+
+        //- The coefficients of a thermal sub-step h [s] in a fluid of
+        //  viscosity muEff = mu/C_c [Pa s] (the cached ones if they fit)
+        const ipe_brownian_coeffs& thermalCoeffs
+        (
+            const scalar h,
+            const scalar muEff
+        ) const;
+
+        //- The longest sub-step the thermal increments allow at muEff
+        //  (ipe_brownian_h_max; unbounded without Brownian motion) [s]
+        scalar brownianStepLimit(const scalar muEff) const;
 
         //- Throw FatalIOError naming the first entry of dict not in allowed
         static void checkKeys(const dictionary& dict, const wordList& allowed);

@@ -12,6 +12,8 @@
 #include "ipe_scales.h"
 #include "ipe_quat.h"
 #include "ipe_random.h"
+#include "wallPolyPatch.H"
+#include "boundBox.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -30,7 +32,11 @@ Foam::ipeCloudSettings::ipeCloudSettings(const dictionary& ipeDict)
     maxAge_(0),
     interception_(true),
     reportInterval_(1),
-    writeSubSteps_(false)
+    writeSubSteps_(false),
+    brownian_("off"),
+    slip_(false),
+    gas_{IPE_GAS_T_DEFAULT, IPE_GAS_MFP_DEFAULT},
+    brownianTolerance_(0.01)
 {
     // (tests/docs/checkUserGuide reads these lists against the user guide)
     ipeParticleType::checkKeys
@@ -39,7 +45,8 @@ Foam::ipeCloudSettings::ipeCloudSettings(const dictionary& ipeDict)
         {
             "types", "integration", "releaseEveryType", "initialOrientation",
             "eulerAngles", "initialVelocity", "initialAngularVelocity", "seed",
-            "maxAge", "interception", "autoModelTolerance", "reportInterval", "writeSubSteps"
+            "maxAge", "interception", "autoModelTolerance", "reportInterval", "writeSubSteps",
+            "brownian", "slip", "temperature", "meanFreePath", "brownianTolerance"
         }
     );
 
@@ -131,6 +138,63 @@ Foam::ipeCloudSettings::ipeCloudSettings(const dictionary& ipeDict)
             << exit(FatalIOError);
     }
     writeSubSteps_ = ipeDict_.getOrDefault<bool>("writeSubSteps", false);
+    readBrownian();
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::ipeCloudSettings::readBrownian()
+{
+    brownian_ = ipeDict_.getOrDefault<word>("brownian", "off");
+    if (brownian_ != "off" && brownian_ != "on" && brownian_ != "auto")
+    {
+        FatalIOErrorInFunction(ipeDict_)
+            << "Entry 'brownian' in " << ipeDict_.name() << ": '" << brownian_
+            << "' is none of off, on, auto" << exit(FatalIOError);
+    }
+    slip_ = ipeDict_.getOrDefault<bool>("slip", false);
+    gas_.T = ipeDict_.getOrDefault<scalar>("temperature", IPE_GAS_T_DEFAULT);
+    gas_.mfp = ipeDict_.getOrDefault<scalar>("meanFreePath", IPE_GAS_MFP_DEFAULT);
+    ipe_diag d;
+    const int st = ipe_gas_check(&gas_, &d);
+    ipeCheckIO
+    (
+        st,
+        d.msg,
+        ipeDict_,
+        d.param == IPE_PARAM_TEMPERATURE ? "temperature" : "meanFreePath"
+    );
+    // The default mean free path is air's at 293.15 K and 1 atm: at another
+    // temperature the gas's own must be given
+    if
+    (
+        slip_ && !ipeDict_.found("meanFreePath")
+     && ipeDict_.found("temperature") && gas_.T != IPE_GAS_T_DEFAULT
+    )
+    {
+        FatalIOErrorInFunction(ipeDict_)
+            << "Entry 'meanFreePath' in " << ipeDict_.name() << ": slip is on"
+            << " at temperature " << gas_.T << " K, but the mean free path"
+            << " of the gas is unknown (the default " << IPE_GAS_MFP_DEFAULT
+            << " m is air's at " << IPE_GAS_T_DEFAULT << " K and 101.325 kPa):"
+            << " give meanFreePath" << exit(FatalIOError);
+    }
+    brownianTolerance_ = ipeDict_.getOrDefault<scalar>("brownianTolerance", 0.01);
+    if (!(brownianTolerance_ > 0 && brownianTolerance_ < 1))
+    {
+        FatalIOErrorInFunction(ipeDict_)
+            << "Entry 'brownianTolerance' in " << ipeDict_.name() << " = "
+            << brownianTolerance_ << " must be in (0, 1)" << exit(FatalIOError);
+    }
+    for (ipeParticleType& t : types_)
+    {
+        t.setBrownian
+        (
+            brownian_ == "off" ? 0 : gas_.T,
+            slip_ ? ipe_slip_body(&t.body(), gas_.mfp) : 1
+        );
+    }
 }
 
 
@@ -192,11 +256,13 @@ void Foam::ipeCloudSettings::selectModels
     ipe_fluid f = {};
     f.mu = gAverage(mu.primitiveField());
     f.rho = gAverage(rho.primitiveField());
+    const scalar muMean = f.mu;
     forAll(types_, i)
     {
         ipe_model model;
         double err = 0;
         char msg[IPE_MSG_LEN] = "";
+        f.mu = muMean/types_[i].slip();
         ipeCheckIO
         (
             ipe_scales_select_model
@@ -212,6 +278,66 @@ void Foam::ipeCloudSettings::selectModels
             << " (t_fluid = 1/max|grad U| = " << tFluid << " s, tolerance "
             << autoTolerance_ << "): model "
             << ipe_model_name(types_[i].control().model) << endl;
+    }
+}
+
+
+void Foam::ipeCloudSettings::selectBrownian
+(
+    const volVectorField& U,
+    const volScalarField& mu
+)
+{
+    if (brownian_ != "auto")
+    {
+        return;
+    }
+    const fvMesh& mesh = U.mesh();
+    const scalarField& V = mesh.V();
+    const scalar vol = gSum(V);
+    const scalar Umean = gSum(mag(U.primitiveField())*V)/vol;
+    scalar wallArea = 0;
+    for (const polyPatch& pp : mesh.boundaryMesh())
+    {
+        if (isA<wallPolyPatch>(pp))
+        {
+            wallArea += sum(mag(pp.faceAreas()));
+        }
+    }
+    reduce(wallArea, sumOp<scalar>());
+    const scalar Lbox = boundBox(mesh.points(), true).mag();
+    const scalar muMean = gAverage(mu.primitiveField());
+    // Pe = l^2/(D t): the diffusion length over the residence time t =
+    // Lbox/Umean against the distance to a wall, l = V/A_wall
+    // (doc/model.md §10.4: 4 pi D L/Q in a tube); without walls the cube
+    // root of the volume
+    const scalar l = wallArea > 0 ? vol/wallArea : Foam::cbrt(vol);
+    const scalar scale = sqr(l)/Lbox;
+    for (ipeParticleType& t : types_)
+    {
+        double Pe = 0;
+        int matters = 1;
+        const scalar muEff = muMean/t.slip();
+        if (Umean > VSMALL)
+        {
+            ipeCheck
+            (
+                ipe_brownian_matters
+                (
+                    &t.body(), muEff, gas_.T, Umean, scale,
+                    brownianTolerance_, &Pe, &matters
+                ),
+                "brownian auto, type " + t.name()
+            );
+        }
+        Info<< "ipe: type " << t.name() << ": brownian auto: Pe = " << Pe
+            << " (mean |U| " << Umean << " m/s, l = V/A_wall " << l
+            << " m, diagonal " << Lbox << " m: Pe = |U| l^2/(diagonal D_max)),"
+            << " Pe^(-2/3) " << (Pe > 0 ? Foam::pow(Pe, -2.0/3.0) : GREAT)
+            << (matters ? " >= " : " < ") << "brownianTolerance "
+            << brownianTolerance_ << ": Brownian motion "
+            << (matters ? "on" : "off") << endl;
+        t.setBrownian(matters ? gas_.T : 0, t.slip());
     }
 }
 
@@ -244,7 +370,24 @@ void Foam::ipeCloudSettings::writeInfo(Ostream& os, const word& cloudName) const
         << ", seed " << seed_ << ", maxAge " << maxAge_
         << ", interception " << interception_
         << ", reportInterval " << reportInterval_
-        << ", writeSubSteps " << writeSubSteps_ << nl;
+        << ", writeSubSteps " << writeSubSteps_ << nl
+        << "    brownian " << brownian_ << ", slip " << slip_
+        << ", temperature " << gas_.T << " K, meanFreePath " << gas_.mfp
+        << " m" << nl;
+    if (brownian_ != "off" || slip_)
+    {
+        for (const ipeParticleType& t : types_)
+        {
+            os  << "        " << t.name() << ": slip factor C_c " << t.slip();
+            if (brownian_ != "off" && t.control().model == IPE_MODEL_INERTIA_FREE)
+            {
+                os  << ", Brownian motion with the inertia-free model:"
+                    << " overdamped displacements sqrt(2 D h) per body axis"
+                    << " (no thermal velocity; right for sub-steps >> tau)";
+            }
+            os  << nl;
+        }
+    }
 }
 
 

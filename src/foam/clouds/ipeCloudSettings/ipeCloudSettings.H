@@ -27,6 +27,7 @@ SourceFiles
 #include "PtrList.H"
 #include "volFields.H"
 #include "ipeParticleType.H"
+#include "ipe_brownian.h"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -82,6 +83,25 @@ class ipeCloudSettings
 
         //- Write the sub-steps per cell (<cloud>:subSteps)
         bool writeSubSteps_;
+
+        //- Brownian motion: off, on, or auto (per type by the Peclet
+        //  estimate, selectBrownian)
+        word brownian_;
+
+        //- Slip correction of the drag (Cunningham at d = 2 a3)
+        bool slip_;
+
+        //- The gas: temperature [K] and mean free path [m]
+        ipe_gas gas_;
+
+        //- Bound on Pe^(-2/3) below which brownian auto turns it off
+        scalar brownianTolerance_;
+
+
+    // Private Member Functions
+
+        //- Read and check the Brownian and slip entries, set the types'
+        void readBrownian();
 
 
 public:
@@ -173,6 +193,16 @@ public:
             const volTensorField& gradU,
             const volScalarField& mu,
             const volScalarField& rho
+        );
+
+        //- brownian auto: turn Brownian motion off for each type where the
+        //  Peclet estimate (doc/model.md §10.4) says it cannot matter, from
+        //  the mean |U|, the volume per wall area and the domain's diagonal,
+        //  and say so in the log
+        void selectBrownian
+        (
+            const volVectorField& U,
+            const volScalarField& mu
         );
 
         //- Print the types and the settings (the start-up lines of the log)

@@ -192,6 +192,7 @@ Foam::EllipsoidCloud<CloudType>::EllipsoidCloud
     readSettings();
     updateGradU();
     settings_.selectModels(gradU_(), this->mu(), this->rho());
+    settings_.selectBrownian(this->U(), this->mu());
 
     if (this->solution().active())
     {

@@ -13,6 +13,9 @@
 #include "ipe_evolve.h"
 #include "ipeParticleType.H"
 #include "ipeDispersionModel.H"
+#include "ipe_brownian.h"
+#include "ipe_eddy.h"
+#include "ipe_random.h"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -28,11 +31,17 @@ Foam::EllipsoidParcel<ParcelType>::EllipsoidParcel(const EllipsoidParcel<ParcelT
     contact_(p.contact_),
     contactNormal_(p.contactNormal_),
     x0_(p.x0_),
+    vTh_(p.vTh_),
+    omegaTh_(p.omegaTh_),
     ptype_(p.ptype_),
     fate_(p.fate_),
     depositPatch_(p.depositPatch_),
+    thermalSteps_(p.thermalSteps_),
     wallRef_(p.wallRef_),
     wallFree_(p.wallFree_),
+    bridgeGap_(p.bridgeGap_),
+    bridgeDh_(p.bridgeDh_),
+    bridgeU_(p.bridgeU_),
     wallCheck_(p.wallCheck_)
 {}
 
@@ -53,11 +62,17 @@ Foam::EllipsoidParcel<ParcelType>::EllipsoidParcel
     contact_(p.contact_),
     contactNormal_(p.contactNormal_),
     x0_(p.x0_),
+    vTh_(p.vTh_),
+    omegaTh_(p.omegaTh_),
     ptype_(p.ptype_),
     fate_(p.fate_),
     depositPatch_(p.depositPatch_),
+    thermalSteps_(p.thermalSteps_),
     wallRef_(p.wallRef_),
     wallFree_(p.wallFree_),
+    bridgeGap_(p.bridgeGap_),
+    bridgeDh_(p.bridgeDh_),
+    bridgeU_(p.bridgeU_),
     wallCheck_(p.wallCheck_)
 {}
 
@@ -152,7 +167,9 @@ void Foam::EllipsoidParcel<ParcelType>::endSubStep
     if (cloud.interception() && this->active())
     {
         intercept(cloud, td, ptype, cloud.cellLengthScale()[this->cell()]);
+        thermalCrossing(cloud, td, ptype);
     }
+    bridgeGap_ = -1;
 }
 
 
@@ -320,6 +337,8 @@ bool Foam::EllipsoidParcel<ParcelType>::move
         }
         f.rho = td.rhoInterp().interpolate(p.coordinates(), tetIs);
         f.mu = td.muInterp().interpolate(p.coordinates(), tetIs);
+        // Slip (doc/model.md §10.3): the drag and the thermal force see mu/C_c
+        f.mu /= ptype.slip();
 
         // A NaN or Inf in U (or rho, mu) must stop the run here, naming the
         // parcel: the step would only fail as IPE_ESTEP after shrinking to
@@ -358,8 +377,15 @@ bool Foam::EllipsoidParcel<ParcelType>::move
         // One sub-step: at most the rest of the step and maxCo cell lengths
         const scalar speed = max(mag(p.U()), mag(Uc));
         const scalar l = cellLengthScale[p.cell()];
-        const scalar hLeft =
-            min(speed*tLeft > maxCo*l ? maxCo*l/speed : tLeft, tEddy);
+        const scalar hLeft = min
+        (
+            min(speed*tLeft > maxCo*l ? maxCo*l/speed : tLeft, tEddy),
+            ptype.brownianStepLimit(f.mu)
+        );
+        if (ptype.brownian() && cloud.interception())
+        {
+            thermalStart(cloud, ptype, x, f.mu, hLeft);
+        }
 
         cloud.countSubStep(p.cell());
         ipe_state s;
@@ -381,6 +407,10 @@ bool Foam::EllipsoidParcel<ParcelType>::move
             );
         }
         hNext_ = h;
+        if (ptype.brownian())
+        {
+            thermalStep(cloud, ptype, f.mu, taken, s);
+        }
         for (direction i = 0; i < 3; ++i)
         {
             p.U()[i] = s.v[i];
@@ -508,6 +538,7 @@ void Foam::EllipsoidParcel<ParcelType>::transformProperties
 
 // * * * * * * * * * * * * * * * *  IOStream operators * * * * * * * * * * * //
 
+#include "EllipsoidParcelBrownian.C"
 #include "EllipsoidParcelIO.C"
 
 // ************************************************************************* //

@@ -32,6 +32,7 @@ SourceFiles
     EllipsoidParcelI.H
     EllipsoidParcelTrackingDataI.H
     EllipsoidParcel.C
+    EllipsoidParcelBrownian.C
     EllipsoidParcelIO.C
 
 \*---------------------------------------------------------------------------*/
@@ -42,6 +43,7 @@ SourceFiles
 #include "particle.H"
 #include "FixedList.H"
 #include "interpolation.H"
+#include "ipe_state.h"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -143,6 +145,12 @@ protected:
         //  in the last bits between meshes and decompositions)
         vector x0_;
 
+        //- Thermal velocity of G and thermal angular velocity, lab frame
+        //  [m/s, rad/s]: the Brownian part, kept apart from U and omega
+        //  (ipe_brownian.h; zero without Brownian motion)
+        vector vTh_;
+        vector omegaTh_;
+
         //- Particle type (index into the cloud's types)
         label ptype_;
 
@@ -151,6 +159,9 @@ protected:
 
         //- Patch of deposition (-1 while in flight)
         label depositPatch_;
+
+        //- Thermal sub-steps taken: the key of the next one's random numbers
+        label thermalSteps_;
 
         // Transient (transferred between processors, not written: between
         // flow steps they are a cache or zero)
@@ -161,12 +172,72 @@ protected:
         vector wallRef_;
         scalar wallFree_;
 
+        //- The current sub-step's Brownian-bridge wall test: the surface's
+        //  gap to the nearest wall at its start [m] (< 0: no wall within
+        //  reach, no test), D_n h [m^2] and the uniform number to draw
+        //  against the crossing probability
+        scalar bridgeGap_;
+        scalar bridgeDh_;
+        scalar bridgeU_;
+
         //- 1 while the interception check of the current sub-step is due
         //  (its end may be reached on another processor)
         label wallCheck_;
 
 
     // Protected Member Functions
+
+        // Brownian motion (EllipsoidParcelBrownian.C)
+
+            //- The gap from the surface at G (orientation q) to the nearest
+            //  wall within reach of it [m], and that wall's point, normal,
+            //  patch and face; -1 if none
+            template<class TrackCloudType>
+            scalar thermalGap
+            (
+                TrackCloudType& cloud,
+                const ipeParticleType& ptype,
+                const point& G,
+                const scalar reach,
+                point& pw,
+                vector& n,
+                label& patchi,
+                label& facei
+            ) const;
+
+            //- Before a sub-step of at most hMax from x: the start of its
+            //  bridge test
+            template<class TrackCloudType>
+            void thermalStart
+            (
+                TrackCloudType& cloud,
+                const ipeParticleType& ptype,
+                const point& x,
+                const scalar muEff,
+                const scalar hMax
+            );
+
+            //- The thermal part of a sub-step h in a fluid of viscosity
+            //  muEff = mu/C_c, added to the deterministic end state s
+            template<class TrackCloudType>
+            void thermalStep
+            (
+                TrackCloudType& cloud,
+                const ipeParticleType& ptype,
+                const scalar muEff,
+                const scalar h,
+                ipe_state& s
+            );
+
+            //- At the end of a sub-step: deposit if the Brownian bridge
+            //  crossed the wall in between
+            template<class TrackCloudType>
+            void thermalCrossing
+            (
+                TrackCloudType& cloud,
+                trackingData& td,
+                const ipeParticleType& ptype
+            );
 
         //- The C core's state of this parcel at its position x
         template<class StateType>
@@ -234,9 +305,12 @@ public:
       + " (contactx contacty contactz)"
       + " (contactNormalx contactNormaly contactNormalz)"
       + " (x0x x0y x0z)"
+      + " (vThx vThy vThz)"
+      + " (omegaThx omegaThy omegaThz)"
       + " ptype"
       + " fate"
       + " depositPatch"
+      + " thermalSteps"
     );
 
 
@@ -316,6 +390,8 @@ public:
             inline const vector& contactNormal() const;
             inline const vector& x0() const;
             inline scalar hNext() const;
+            inline const vector& vTh() const;
+            inline const vector& omegaTh() const;
 
             //- Long-axis (body axis 1) direction in the lab frame
             inline vector axis() const;

@@ -27,11 +27,17 @@ inline Foam::EllipsoidParcel<ParcelType>::EllipsoidParcel
     contact_(Zero),
     contactNormal_(Zero),
     x0_(position),
+    vTh_(Zero),
+    omegaTh_(Zero),
     ptype_(0),
     fate_(fNew),
     depositPatch_(-1),
+    thermalSteps_(0),
     wallRef_(Zero),
     wallFree_(-1),
+    bridgeGap_(-1),
+    bridgeDh_(0),
+    bridgeU_(0),
     wallCheck_(0)
 {
     q_[0] = 1;
@@ -52,6 +58,20 @@ template<class ParcelType>
 inline Foam::FixedList<Foam::scalar, 4>& Foam::EllipsoidParcel<ParcelType>::q()
 {
     return q_;
+}
+
+
+template<class ParcelType>
+inline const Foam::vector& Foam::EllipsoidParcel<ParcelType>::vTh() const
+{
+    return vTh_;
+}
+
+
+template<class ParcelType>
+inline const Foam::vector& Foam::EllipsoidParcel<ParcelType>::omegaTh() const
+{
+    return omegaTh_;
 }
 
 

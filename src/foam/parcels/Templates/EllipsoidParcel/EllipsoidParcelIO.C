@@ -44,11 +44,17 @@ Foam::EllipsoidParcel<ParcelType>::EllipsoidParcel
     contact_(Zero),
     contactNormal_(Zero),
     x0_(Zero),
+    vTh_(Zero),
+    omegaTh_(Zero),
     ptype_(0),
     fate_(fNew),
     depositPatch_(-1),
+    thermalSteps_(0),
     wallRef_(Zero),
     wallFree_(-1),
+    bridgeGap_(-1),
+    bridgeDh_(0),
+    bridgeU_(0),
     wallCheck_(0)
 {
     q_[0] = 1;
@@ -57,8 +63,8 @@ Foam::EllipsoidParcel<ParcelType>::EllipsoidParcel
         if (is.format() == IOstream::ASCII)
         {
             is  >> q_ >> omega_ >> pending_ >> pendingTime_ >> hNext_
-                >> contact_ >> contactNormal_ >> x0_ >> ptype_ >> fate_
-                >> depositPatch_;
+                >> contact_ >> contactNormal_ >> x0_ >> vTh_ >> omegaTh_
+                >> ptype_ >> fate_ >> depositPatch_ >> thermalSteps_;
         }
         else if (!is.checkLabelSize<>() || !is.checkScalarSize<>())
         {
@@ -114,6 +120,20 @@ void Foam::EllipsoidParcel<ParcelType>::readFields(CloudType& c)
     contactNormal.setSize(c.size(), Zero);
     IOField<vector> x0(c.fieldIOobject("x0", IOobject::MUST_READ), valid);
     c.checkFieldIOobject(c, x0);
+    // The Brownian state: written only by runs with Brownian motion (zero
+    // otherwise, as before it existed)
+    IOField<vector> vTh(c.fieldIOobject("vTh", IOobject::READ_IF_PRESENT), valid);
+    vTh.setSize(c.size(), Zero);
+    IOField<vector> omegaTh
+    (
+        c.fieldIOobject("omegaTh", IOobject::READ_IF_PRESENT), valid
+    );
+    omegaTh.setSize(c.size(), Zero);
+    IOField<label> thermalSteps
+    (
+        c.fieldIOobject("thermalSteps", IOobject::READ_IF_PRESENT), valid
+    );
+    thermalSteps.setSize(c.size(), 0);
     IOField<label> ptype(c.fieldIOobject("ptype", IOobject::MUST_READ), valid);
     c.checkFieldIOobject(c, ptype);
     IOField<label> fate(c.fieldIOobject("fate", IOobject::MUST_READ), valid);
@@ -144,6 +164,9 @@ void Foam::EllipsoidParcel<ParcelType>::readFields(CloudType& c)
         p.fate_ = fate[i];
         p.depositPatch_ = depositPatch[i];
         p.contactNormal_ = contactNormal[i];
+        p.vTh_ = vTh[i];
+        p.omegaTh_ = omegaTh[i];
+        p.thermalSteps_ = thermalSteps[i];
         // ipe writes 17 digits, but a file converted or written at another
         // precision p (writePrecision, foamFormatConvert) keeps |q|^2 - 1
         // only to about 10^(1 - p): accept that much (6 digits at least),
@@ -201,6 +224,14 @@ void Foam::EllipsoidParcel<ParcelType>::writeFields(const CloudType& c)
         c.fieldIOobject("depositPatch", IOobject::NO_READ), np
     );
 
+    IOField<vector> vTh(c.fieldIOobject("vTh", IOobject::NO_READ), np);
+    IOField<vector> omegaTh(c.fieldIOobject("omegaTh", IOobject::NO_READ), np);
+    IOField<label> thermalSteps
+    (
+        c.fieldIOobject("thermalSteps", IOobject::NO_READ), np
+    );
+    bool thermal = false;
+
     label i = 0;
     for (const EllipsoidParcel<ParcelType>& p : c)
     {
@@ -210,6 +241,10 @@ void Foam::EllipsoidParcel<ParcelType>::writeFields(const CloudType& c)
         q3[i] = p.q_[3];
         axis[i] = p.axis();
         omega[i] = p.omega_;
+        vTh[i] = p.vTh_;
+        omegaTh[i] = p.omegaTh_;
+        thermalSteps[i] = p.thermalSteps_;
+        thermal = thermal || p.thermalSteps_ > 0;
         pending[i] = p.pending_;
         pendingTime[i] = p.pendingTime_;
         hNext[i] = p.hNext_;
@@ -238,6 +273,14 @@ void Foam::EllipsoidParcel<ParcelType>::writeFields(const CloudType& c)
     ptype.write(valid);
     fate.write(valid);
     depositPatch.write(valid);
+    // Only a cloud with Brownian motion has a thermal state: the others'
+    // output stays as it was
+    if (returnReduce(thermal, orOp<bool>()))
+    {
+        vTh.write(valid);
+        omegaTh.write(valid);
+        thermalSteps.write(valid);
+    }
 }
 
 
@@ -341,9 +384,12 @@ Foam::Ostream& Foam::operator<<
             << token::SPACE << p.contact_
             << token::SPACE << p.contactNormal_
             << token::SPACE << p.x0_
+            << token::SPACE << p.vTh_
+            << token::SPACE << p.omegaTh_
             << token::SPACE << p.ptype_
             << token::SPACE << p.fate_
-            << token::SPACE << p.depositPatch_;
+            << token::SPACE << p.depositPatch_
+            << token::SPACE << p.thermalSteps_;
     }
     else
     {
