@@ -250,6 +250,15 @@ double ipe_brownian_h_max(const ipe_body *b, ipe_model model, double mu_eff, dou
     return IPE_BROWNIAN_DRH_MAX / fmax(Dr[0], fmax(Dr[1], Dr[2]));
 }
 
+double ipe_brownian_h_diffusion(const ipe_body *b, double mu_eff, double T, double length)
+{
+    double D[3], Dr[3];
+    if (!positive_finite(length) || ipe_brownian_diffusivities(b, mu_eff, T, D, Dr) < 0) {
+        return IPE_BROWNIAN_H_UNBOUNDED;
+    }
+    return length * length / (2.0 * fmax(D[0], fmax(D[1], D[2])));
+}
+
 uint64_t ipe_brownian_stream(uint64_t particle_key, long n)
 {
     /* "brownian" keeps the stream apart from the eddies' (ipe_eddy_key) of the same particle */

@@ -153,12 +153,24 @@ double ipe_brownian_bridge(double d0, double d1, double Dn_h);
 
 /* The longest step [s] over which the frozen-axes increments keep the orientation statistics:
  * D_r h <= IPE_BROWNIAN_DRH_MAX for the body's largest rotational diffusivity at mu_eff and T
- * (doc/model.md §10.6: measured, D_r h = 1 errs by 5 % in <u(t).u(0)>, 0.05 by < 0.5 %). No
- * limit (IPE_BROWNIAN_H_UNBOUNDED) where the orientation is not moved: IPE_MODEL_TRANSLATION,
- * or mu_eff, T not positive and finite. */
+ * (for a fibre the spin about its axis). Chosen from the measured step sweep of --study
+ * brownian (tutorials/brownian/results/brownian_steps.csv, doc/model.md §10.5): at max D_r h
+ * = 0.027-0.038 (h = 10 tau_max) D_r,perp is within 0.7 % for lambda 1, 5, 20; at 0.27-0.38
+ * (h = 100 tau_max) it errs by 4-5 %. No limit (IPE_BROWNIAN_H_UNBOUNDED) where the
+ * orientation is not moved, IPE_MODEL_TRANSLATION, or for mu_eff, T not positive and finite.
+ * The cloud's sub-steps respect it; the mesh-free study warns above it. */
 #define IPE_BROWNIAN_DRH_MAX     0.05
 #define IPE_BROWNIAN_H_UNBOUNDED 1e15
 double ipe_brownian_h_max(const ipe_body *b, ipe_model model, double mu_eff, double T);
+
+/* The longest step [s] whose thermal displacement stays within length [m] of its start (one
+ * standard deviation, length^2 / (2 D_max), D_max the body's largest translational
+ * diffusivity): the fluid is sampled at the start of a step and extended linearly over it, so
+ * the diffusion may not carry the particle across cells of size length, as the convection may
+ * not (the cloud's maxCo; doc/model.md §10.6: without it a near-wall particle, slow, took steps
+ * of 0.5 s and jumps of 0.23 mm across 0.17 mm cells). IPE_BROWNIAN_H_UNBOUNDED for
+ * mu_eff, T or length not positive and finite. */
+double ipe_brownian_h_diffusion(const ipe_body *b, double mu_eff, double T, double length);
 
 /* The random stream of a particle's n-th thermal step (n = 0, 1, ...): a pure function of the
  * particle key (ipe_eddy_particle_key: its release point and type under the run's seed) and n,

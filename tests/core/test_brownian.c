@@ -436,6 +436,41 @@ static void test_inertia_free_msd(void **state)
     assert_statistic("inertia-free MSD along / 2 D_par h", &a, 2 * D[0] * h, 0.01);
 }
 
+/* The cloud's step limits (ipe_brownian_h_max, _h_diffusion), the bridge and the streams. */
+static void test_step_limits_bridge_stream(void **state)
+{
+    (void)state;
+    const ipe_body b = fibre(10, 0.2e-6);
+    double D[3], Dr[3];
+    assert_int_equal(ipe_brownian_diffusivities(&b, MU, T, D, Dr), 0);
+    const double drmax = fmax(Dr[0], fmax(Dr[1], Dr[2]));
+    const double dmax = fmax(D[0], fmax(D[1], D[2]));
+    /* the spin about the long axis is the fastest: D_r,par >> D_r,perp for a fibre */
+    assert_true(Dr[0] > 10 * Dr[1]);
+    assert_double_equal(ipe_brownian_h_max(&b, IPE_MODEL_COUPLED, MU, T),
+                        IPE_BROWNIAN_DRH_MAX / drmax, 1e-15 / drmax);
+    assert_true(ipe_brownian_h_max(&b, IPE_MODEL_TRANSLATION, MU, T) == IPE_BROWNIAN_H_UNBOUNDED);
+    assert_true(ipe_brownian_h_max(&b, IPE_MODEL_COUPLED, MU, 0.0) == IPE_BROWNIAN_H_UNBOUNDED);
+    assert_double_equal(ipe_brownian_h_diffusion(&b, MU, T, 1e-4), 1e-8 / (2 * dmax), 1e-15 / dmax);
+    assert_true(ipe_brownian_h_diffusion(&b, MU, T, NAN) == IPE_BROWNIAN_H_UNBOUNDED);
+    assert_true(ipe_brownian_h_diffusion(&b, -MU, T, 1e-4) == IPE_BROWNIAN_H_UNBOUNDED);
+
+    /* the bridge: exp(-d0 d1 / (D_n h)), D_n along the axis = D_par at the identity */
+    const double q[4] = {1, 0, 0, 0}, n[3] = {1, 0, 0};
+    assert_double_equal(ipe_brownian_normal_diffusivity(&b, q, n, MU, T), D[0], 1e-15 * D[0]);
+    const double h = 1e-3, d0 = 2e-7, d1 = 3e-7;
+    assert_double_equal(ipe_brownian_bridge(d0, d1, D[0] * h), exp(-d0 * d1 / (D[0] * h)), 1e-15);
+    assert_double_equal(ipe_brownian_crossing(&b, q, n, MU, T, h, d0, d1),
+                        exp(-d0 * d1 / (D[0] * h)), 1e-15);
+    assert_true(ipe_brownian_bridge(0.0, d1, D[0] * h) == 1.0);
+    assert_true(ipe_brownian_bridge(d0, d1, 0.0) == 0.0);
+
+    /* the streams: a function of the key and the count alone, apart for different counts */
+    assert_true(ipe_brownian_stream(7, 3) == ipe_brownian_stream(7, 3));
+    assert_true(ipe_brownian_stream(7, 3) != ipe_brownian_stream(7, 4));
+    assert_true(ipe_brownian_stream(7, 3) != ipe_brownian_stream(8, 3));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -448,6 +483,7 @@ int main(void)
         cmocka_unit_test(test_msd_body_axes),
         cmocka_unit_test(test_orientation_autocorrelation),
         cmocka_unit_test(test_inertia_free_msd),
+        cmocka_unit_test(test_step_limits_bridge_stream),
     };
     return cmocka_run_group_tests_name("brownian", tests, NULL, NULL);
 }

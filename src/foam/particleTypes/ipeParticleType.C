@@ -290,11 +290,21 @@ const ipe_brownian_coeffs& Foam::ipeParticleType::thermalCoeffs
 }
 
 
-Foam::scalar Foam::ipeParticleType::brownianStepLimit(const scalar muEff) const
+Foam::scalar Foam::ipeParticleType::brownianStepLimit
+(
+    const scalar muEff,
+    const scalar length
+) const
 {
-    return brownian()
-      ? ipe_brownian_h_max(&body_, control_.model, muEff, brownianT_)
-      : IPE_BROWNIAN_H_UNBOUNDED;
+    if (!brownian())
+    {
+        return IPE_BROWNIAN_H_UNBOUNDED;
+    }
+    return min
+    (
+        ipe_brownian_h_max(&body_, control_.model, muEff, brownianT_),
+        ipe_brownian_h_diffusion(&body_, muEff, brownianT_, length)
+    );
 }
 
 

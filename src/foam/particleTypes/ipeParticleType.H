@@ -163,9 +163,11 @@ public:
             const scalar muEff
         ) const;
 
-        //- The longest sub-step the thermal increments allow at muEff
-        //  (ipe_brownian_h_max; unbounded without Brownian motion) [s]
-        scalar brownianStepLimit(const scalar muEff) const;
+        //- The longest sub-step the thermal increments allow at muEff in a
+        //  cell where the sub-step may move the parcel by length [m]
+        //  (ipe_brownian_h_max, ipe_brownian_h_diffusion; unbounded without
+        //  Brownian motion) [s]
+        scalar brownianStepLimit(const scalar muEff, const scalar length) const;
 
         //- Throw FatalIOError naming the first entry of dict not in allowed
         static void checkKeys(const dictionary& dict, const wordList& allowed);

@@ -380,7 +380,7 @@ bool Foam::EllipsoidParcel<ParcelType>::move
         const scalar hLeft = min
         (
             min(speed*tLeft > maxCo*l ? maxCo*l/speed : tLeft, tEddy),
-            ptype.brownianStepLimit(f.mu)
+            ptype.brownianStepLimit(f.mu, maxCo*l)
         );
         if (ptype.brownian() && cloud.interception())
         {
