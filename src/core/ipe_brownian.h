@@ -29,6 +29,7 @@
 #include "ipe_state.h"
 
 #include <stddef.h>
+#include <stdint.h>
 
 #ifdef __cplusplus
 extern "C" {
@@ -137,6 +138,44 @@ int ipe_brownian_advance(const ipe_brownian_coeffs *c, const double q0[4],
  * §10.5); drawing a uniform number against this probability removes that bias. */
 double ipe_brownian_crossing(const ipe_body *b, const double q[4], const double n[3], double mu_eff,
                              double T, double h, double d0, double d1);
+
+/* The diffusivity n^T D n [m^2 s^-1] of body b at orientation q along the lab unit vector n in
+ * a fluid of viscosity mu_eff at temperature T (0 for mu_eff or T not positive and finite). */
+double ipe_brownian_normal_diffusivity(const ipe_body *b, const double q[4], const double n[3],
+                                       double mu_eff, double T);
+
+/* The Brownian bridge's probability exp(-d0 d1 / (D_n h)) that a Wiener path of diffusivity D_n
+ * over a step h, from distance d0 to d1 >= 0 of a plane, touched it in between: the formula of
+ * ipe_brownian_crossing for a caller that knows the ends at different times (the cloud: the
+ * start where the sub-step begins, the end where its tracking ends, doc/model.md §10.5).
+ * Dn_h = D_n h [m^2]; 0 for Dn_h <= 0. */
+double ipe_brownian_bridge(double d0, double d1, double Dn_h);
+
+/* The longest step [s] over which the frozen-axes increments keep the orientation statistics:
+ * D_r h <= IPE_BROWNIAN_DRH_MAX for the body's largest rotational diffusivity at mu_eff and T
+ * (for a fibre the spin about its axis). Chosen from the measured step sweep of --study
+ * brownian (tutorials/brownian/results/brownian_steps.csv, doc/model.md §10.5): at max D_r h
+ * = 0.027-0.038 (h = 10 tau_max) D_r,perp is within 0.7 % for lambda 1, 5, 20; at 0.27-0.38
+ * (h = 100 tau_max) it errs by 4-5 %. No limit (IPE_BROWNIAN_H_UNBOUNDED) where the
+ * orientation is not moved, IPE_MODEL_TRANSLATION, or for mu_eff, T not positive and finite.
+ * The cloud's sub-steps respect it; the mesh-free study warns above it. */
+#define IPE_BROWNIAN_DRH_MAX     0.05
+#define IPE_BROWNIAN_H_UNBOUNDED 1e15
+double ipe_brownian_h_max(const ipe_body *b, ipe_model model, double mu_eff, double T);
+
+/* The longest step [s] whose thermal displacement stays within length [m] of its start (one
+ * standard deviation, length^2 / (2 D_max), D_max the body's largest translational
+ * diffusivity): the fluid is sampled at the start of a step and extended linearly over it, so
+ * the diffusion may not carry the particle across cells of size length, as the convection may
+ * not (the cloud's maxCo; doc/model.md §10.6: without it a near-wall particle, slow, took steps
+ * of 0.5 s and jumps of 0.23 mm across 0.17 mm cells). IPE_BROWNIAN_H_UNBOUNDED for
+ * mu_eff, T or length not positive and finite. */
+double ipe_brownian_h_diffusion(const ipe_body *b, double mu_eff, double T, double length);
+
+/* The random stream of a particle's n-th thermal step (n = 0, 1, ...): a pure function of the
+ * particle key (ipe_eddy_particle_key: its release point and type under the run's seed) and n,
+ * so that serial, parallel and restarted runs draw the same numbers (the cloud keeps n). */
+uint64_t ipe_brownian_stream(uint64_t particle_key, long n);
 
 /* Peclet number U L / D_max of body b (D_max its largest translational diffusivity) for a
  * scene of speed U [m s^-1] and length L [m], and whether Brownian motion can matter there:

@@ -14,7 +14,8 @@ Description
     rotates U; here every other lab vector the parcel carries follows: the
     orientation q (ipe_quat_transform: a mirror image is the same spheroid and
     inclusion rotated, doc/user-guide.md §3.1), the angular velocity (a
-    pseudovector: det(T) T omega), the pending displacement and the eddy's
+    pseudovector: det(T) T omega), the thermal velocities (vTh a vector,
+    omegaTh a pseudovector), the pending displacement and the eddy's
     fluctuation UTurb. x0 is the key of the random release orientation, not a
     position, and stays; contact and contactNormal are set only on deposited
     parcels, which never move. The wall-distance cache refers to the position
@@ -49,6 +50,8 @@ void Foam::EllipsoidParcel<ParcelType>::transformVectors
             << this->position() << " is not orthogonal" << exit(FatalError);
     }
     omega_ = sign(det(T))*transform(T, omega_);
+    vTh_ = transform(T, vTh_);
+    omegaTh_ = sign(det(T))*transform(T, omegaTh_);
     pending_ = transform(T, pending_);
     this->UTurb() = transform(T, this->UTurb());
     wallFree_ = -1;
