@@ -6,9 +6,11 @@
 #include "ipe_langevin.h"
 
 #include "ipe_linalg.h"
+#include "ipe_random.h"
 #include "ipe_status.h"
 
 #include <math.h>
+#include <string.h>
 
 /* The rms fits of Dehbi (2008) Eqs. 37-39 (after Dreeben & Pope's DNS fits), in wall units. */
 static const double S1_A = 0.40, S1_B = 0.0239, S1_P = 1.496;
@@ -141,4 +143,82 @@ void ipe_langevin_fluctuation(const ipe_langevin_stats *s, const double eta[3], 
     for (int i = 0; i < 3; ++i) {
         u_prime[i] = a * e1[i] + b * e2[i] + c * e3[i];
     }
+}
+
+/* The key of a hold's numbers: the particle's, the time step index and the previous eta rounded
+ * to single precision. eta depends on the trajectory (the statistics at the particle), which
+ * serial and decomposed runs reproduce to round-off only; keyed by its full bits, a difference in
+ * the last bit would draw different numbers and the runs would part. Rounded, they draw the same
+ * unless an eta lies within round-off of a single-precision rounding boundary (a chance of about
+ * 1e-8 per hold). The time step index keeps a repeated rounded eta from repeating the draws. */
+static uint64_t walk_key(uint64_t particle_key, long time_index, const double eta[3])
+{
+    uint64_t b[3];
+    for (int i = 0; i < 3; ++i) {
+        const float f = (float)eta[i];
+        uint32_t u;
+        memcpy(&u, &f, sizeof u);
+        b[i] = u;
+    }
+    return ipe_random_mix(ipe_random_mix(particle_key ^ ipe_random_mix((uint64_t)time_index + 1)) ^
+                          (b[0] | (b[1] << 32)) ^ ipe_random_mix(b[2] + 0x9E3779B97F4A7C15ull));
+}
+
+int ipe_langevin_perturb(const ipe_turbulence *t, const double n[3], double tau_p,
+                         uint64_t particle_key, long time_index, double age, double Uc[3],
+                         ipe_langevin_walk *w, double *left, ipe_diag *d)
+{
+    ipe_langevin_stats s;
+    if (t->u_tau == 0.0) {
+        /* a wall without shear (a flow at rest there): no wall units, the bulk's limit */
+        if (!isfinite(t->k) || t->k < 0.0) {
+            return bad(d, IPE_PARAM_K, "k", t->k);
+        }
+        if (!(t->k > 0.0 && t->eps > 0.0)) {
+            w->t_end = age; /* a new hold at the next sub-step */
+            *left = IPE_LANGEVIN_UNBOUNDED;
+            ipe_diag_clear(d);
+            return IPE_SUCCESS;
+        }
+        s.y_plus = 0.0;
+        s.sigma[0] = s.sigma[1] = s.sigma[2] = sqrt(2.0 * t->k / 3.0);
+        s.dsigma2 = 0.0;
+        s.T_L = 2.0 / C0_BULK * t->k / t->eps;
+        s.near_wall = 0;
+    } else {
+        const int st = ipe_langevin_stats_at(t, &s, d);
+        if (st < 0) {
+            return st;
+        }
+        if (!s.near_wall && t->k == 0.0) {
+            w->t_end = age;
+            *left = IPE_LANGEVIN_UNBOUNDED;
+            return IPE_SUCCESS;
+        }
+    }
+    const double later = age > w->t_end ? age : w->t_end;
+    if (w->t_end - age <= 1e-12 * later) {
+        uint64_t state = walk_key(particle_key, time_index, w->eta);
+        double xi[3];
+        ipe_random_normals(&state, xi, 3);
+        const double h = IPE_LANGEVIN_HOLD * s.T_L;
+        if (w->eta[0] == 0.0 && w->eta[1] == 0.0 && w->eta[2] == 0.0) {
+            for (int i = 0; i < 3; ++i) {
+                w->eta[i] = xi[i];
+            }
+        } else {
+            ipe_langevin_advance(&s, tau_p, h, xi, w->eta);
+        }
+        /* a hold shorter than the age's rounding would end no sub-step */
+        const double floor = 1e-9 * age;
+        w->t_end = age + (h > floor ? h : floor);
+    }
+    double e1[3], e2[3], e3[3], u[3];
+    ipe_langevin_wall_frame(n, Uc, e1, e2, e3);
+    ipe_langevin_fluctuation(&s, w->eta, e1, e2, e3, u);
+    for (int i = 0; i < 3; ++i) {
+        Uc[i] += u[i];
+    }
+    *left = w->t_end - age > 0.0 ? w->t_end - age : 0.0;
+    return IPE_SUCCESS;
 }

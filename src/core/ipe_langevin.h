@@ -21,12 +21,19 @@
 
 #include "ipe_diag.h"
 
+#include <stdint.h>
+
 #ifdef __cplusplus
 extern "C" {
 #endif
 
 /* Above this wall distance in wall units the turbulence is the bulk's (isotropic). */
 #define IPE_LANGEVIN_YPLUS_WALL 100.0
+
+/* A client's walk holds the fluctuation over this fraction of the local T_L (the mesh-free
+ * study's step bound, ipe_channel.h): the particle sees a piecewise-constant fluid velocity
+ * whose correlation time is T_L to O(hold) (doc/model.md §11.4). */
+#define IPE_LANGEVIN_HOLD 0.1
 
 /* The turbulence at a point: the local sample of the flow fields. */
 typedef struct {
@@ -75,6 +82,31 @@ void ipe_langevin_wall_frame(const double n[3], const double U[3], double e1[3],
 /* The fluctuation in the lab frame, u' = sum_i sigma_i eta_i e_i [m s^-1]. */
 void ipe_langevin_fluctuation(const ipe_langevin_stats *s, const double eta[3], const double e1[3],
                               const double e2[3], const double e3[3], double u_prime[3]);
+
+/* The walk of one particle, kept by the client between sub-steps (the cloud: KinematicParcel's
+ * UTurb and tTurb, written and transferred with the parcel). */
+typedef struct {
+    double eta[3]; /* normalised fluctuation in the wall frame [-]; all 0: none drawn yet */
+    double t_end;  /* the particle's age at which the current hold ends [s] */
+} ipe_langevin_walk;
+
+/* A client's sub-step (doc/model.md §11.4). t: the turbulence at the particle (y its own wall
+ * distance; u_tau = 0: a wall without shear, then the bulk's isotropic sqrt(2k/3) and
+ * (2/C0) k/eps apply), n: the unit normal of the nearest wall into the fluid, tau_p: the
+ * particle's response time [s], particle_key and time_index: the random key (with the previous eta
+ * rounded to single precision: the draws of serial and decomposed runs, whose trajectories agree
+ * to round-off, are the same but for a chance of about 1e-8 per hold), age:
+ * the particle's [s]. When the hold has ended (t_end <= age) a new one of IPE_LANGEVIN_HOLD T_L
+ * starts: eta is advanced over it by ipe_langevin_advance (at the first, drawn from its
+ * stationary N(0, 1)). Uc, the mean fluid velocity at the particle, gets the fluctuation
+ * sigma_i eta_i in the wall frame of n and Uc; *left is the time to the end of the hold, the
+ * longest the sub-step may be (IPE_LANGEVIN_UNBOUNDED and Uc unchanged where there is no
+ * turbulence: k = 0 off the wall or with u_tau = 0). IPE_SUCCESS or the IPE_EINVAL of
+ * ipe_langevin_stats_at (d may be NULL). */
+#define IPE_LANGEVIN_UNBOUNDED 1e15
+int ipe_langevin_perturb(const ipe_turbulence *t, const double n[3], double tau_p,
+                         uint64_t particle_key, long time_index, double age, double Uc[3],
+                         ipe_langevin_walk *w, double *left, ipe_diag *d);
 
 #ifdef __cplusplus
 }

@@ -9,7 +9,10 @@
  *   - the well-mixed condition: fluid tracers released uniformly over 0 < y+ < 100 stay
  *     uniform with the drift (fraction below y+ = 5 within 4 standard errors of 5 %), and
  *     pile up at the wall without it;
- *   - the wall frame; bad input.
+ *   - the wall frame; bad input;
+ *   - the client's walk (ipe_langevin_perturb): holds of 0.1 T_L, the fluctuation in the wall
+ *     frame, a stationary first draw, <eta(0) eta(t)> = exp(-t/T_L) over holds, the same
+ *     numbers for the same key and state, no turbulence without k and shear.
  */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -230,12 +233,79 @@ static void test_bad_input(void **state)
     assert_int_equal(d.param, IPE_PARAM_NONE);
 }
 
+static void test_perturb(void **state)
+{
+    (void)state;
+    /* bulk (y+ = 6667): isotropic sigma = sqrt(2k/3) = 1, T_L = (2/14) k/eps = 0.15 s */
+    const ipe_turbulence bulk = {1.0, 0.1, 1.5e-5, 1.5, 1.5 / 7.0 / 0.15};
+    const double n[3] = {0, 1, 0}, U[3] = {3, 0, 0};
+    const double T_L = 0.15, tol = 1e-12;
+    ipe_langevin_walk w = {{0, 0, 0}, 0};
+    double Uc[3] = {U[0], U[1], U[2]}, left;
+    ipe_diag d;
+    assert_int_equal(ipe_langevin_perturb(&bulk, n, 0.0, 42, 3, 0.0, Uc, &w, &left, &d),
+                     IPE_SUCCESS);
+    assert_true(fabs(left - IPE_LANGEVIN_HOLD * T_L) < tol && fabs(w.t_end - left) < tol);
+    /* sigma = 1: u' is eta in (e1, e2, e3) = (x, y, z) */
+    assert_true(fabs(Uc[0] - 3 - w.eta[0]) < tol && fabs(Uc[1] - w.eta[1]) < tol &&
+                fabs(Uc[2] - w.eta[2]) < tol);
+    /* within the hold: the same eta, the time left */
+    const ipe_langevin_walk w0 = w;
+    double Uc2[3] = {U[0], U[1], U[2]};
+    assert_int_equal(ipe_langevin_perturb(&bulk, n, 0.0, 42, 4, 0.01, Uc2, &w, &left, &d),
+                     IPE_SUCCESS);
+    assert_memory_equal(&w, &w0, sizeof w);
+    assert_true(fabs(left - (w0.t_end - 0.01)) < tol);
+    assert_true(fabs(Uc2[1] - Uc[1]) < tol);
+
+    /* many walkers over 10 holds: variance 1 at the first draw and after, correlation e^-1 */
+    const int np = 20000, nh = 10;
+    double s00 = 0, s0t = 0, stt = 0;
+    for (int p = 0; p < np; ++p) {
+        ipe_langevin_walk v = {{0, 0, 0}, 0};
+        double eta0 = 0, age = 0;
+        for (int h = 0; h <= nh; ++h) {
+            double u[3] = {0, 0, 0};
+            assert_int_equal(ipe_langevin_perturb(&bulk, n, 0.0, ipe_random_mix((uint64_t)p + 1), 0,
+                                                  age, u, &v, &left, NULL),
+                             IPE_SUCCESS);
+            if (h == 0) {
+                eta0 = v.eta[1];
+            }
+            age = v.t_end;
+        }
+        s00 += eta0 * eta0;
+        s0t += eta0 * v.eta[1];
+        stt += v.eta[1] * v.eta[1];
+    }
+    s00 /= np;
+    s0t /= np;
+    stt /= np;
+    const double se = 1.0 / sqrt((double)np);
+    printf("# walk: <eta0^2> %.4f, <eta^2> %.4f, <eta0 eta> %.4f after 10 holds (exp(-1) %.4f)\n",
+           s00, stt, s0t, exp(-1.0));
+    assert_true(fabs(s00 - 1) < 4 * sqrt(2.0) * se && fabs(stt - 1) < 4 * sqrt(2.0) * se);
+    assert_true(fabs(s0t - exp(-nh * IPE_LANGEVIN_HOLD)) < 4 * se);
+
+    /* no turbulence: a wall without shear and k = 0 leaves Uc and asks for no bound */
+    const ipe_turbulence still = {1e-3, 0.0, 1.5e-5, 0.0, 0.0};
+    ipe_langevin_walk z = {{0, 0, 0}, 0};
+    double Uz[3] = {U[0], U[1], U[2]};
+    assert_int_equal(ipe_langevin_perturb(&still, n, 0.0, 42, 0, 0.5, Uz, &z, &left, &d),
+                     IPE_SUCCESS);
+    assert_true(left == IPE_LANGEVIN_UNBOUNDED && Uz[0] == 3 && Uz[1] == 0 && z.t_end == 0.5);
+    /* a bad sample is the stats' error */
+    const ipe_turbulence neg = {-1.0, 0.1, 1.5e-5, 1, 1};
+    assert_int_equal(ipe_langevin_perturb(&neg, n, 0.0, 42, 0, 0.0, Uz, &z, &left, &d), IPE_EINVAL);
+    assert_int_equal(d.param, IPE_PARAM_WALL_DISTANCE);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_profiles),   cmocka_unit_test(test_exact_ou),
         cmocka_unit_test(test_well_mixed), cmocka_unit_test(test_wall_frame),
-        cmocka_unit_test(test_bad_input),
+        cmocka_unit_test(test_bad_input),  cmocka_unit_test(test_perturb),
     };
     return cmocka_run_group_tests_name("langevin", tests, NULL, NULL);
 }

@@ -23,7 +23,8 @@ Foam::ipeDispersionModel::ipeDispersionModel
     const word& modelName,
     const dictionary& subModels,
     const fvMesh& mesh,
-    const label seed
+    const label seed,
+    const bool damping
 )
 :
     file_(subModels.name()),
@@ -39,21 +40,24 @@ Foam::ipeDispersionModel::ipeDispersionModel
         const dictionary& coeffs = subModels.subDict(coeffsName);
         for (const entry& e : coeffs)
         {
-            if (e.keyword() != "wallNormalDamping")
+            if (!damping || e.keyword() != "wallNormalDamping")
             {
                 FatalIOErrorInFunction(coeffs)
                     << "unknown entry '" << e.keyword() << "' in "
                     << coeffsName << " of " << file_
-                    << " (valid: wallNormalDamping)"
+                    << (damping ? " (valid: wallNormalDamping)" : " (valid: none)")
                     << exit(FatalIOError);
             }
         }
         wallNormalDamping_ = coeffs.get<bool>("wallNormalDamping");
     }
-    Info<< "ipe: dispersionModel " << modelName << ": the fluid velocity of"
-        << " each sub-step is U plus an eddy's fluctuation (k, epsilon or"
-        << " omega from the registry or the start time); grad(U) stays the"
-        << " mean one" << endl;
+    if (damping)
+    {
+        Info<< "ipe: dispersionModel " << modelName << ": the fluid velocity"
+            << " of each sub-step is U plus an eddy's fluctuation (k, epsilon"
+            << " or omega from the registry or the start time); grad(U) stays"
+            << " the mean one" << endl;
+    }
 }
 
 
@@ -134,7 +138,7 @@ const Foam::volScalarField* Foam::ipeDispersionModel::lookupOrRead
 }
 
 
-void Foam::ipeDispersionModel::setWallDamping
+void Foam::ipeDispersionModel::setWallData
 (
     const bool frozenFlow,
     const ipeWallSearch& walls,
@@ -170,8 +174,10 @@ void Foam::ipeDispersionModel::setWallDamping
     const scalarField uTau(walls.onTriangles(uTauFace));
 
     const pointField& cc = mesh_.cellCentres();
-    fWall_.setSize(mesh_.nCells());
+    fWall_.setSize(wallNormalDamping_ ? mesh_.nCells() : 0);
     nWall_.setSize(mesh_.nCells());
+    yWall_.setSize(mesh_.nCells());
+    uTauWall_.setSize(mesh_.nCells());
     scalar fMin = 1;
     forAll(cc, celli)
     {
@@ -179,16 +185,58 @@ void Foam::ipeDispersionModel::setWallDamping
         const label t = walls.nearestTriangle(cc[celli], pw);
         if (t < 0)
         {
-            fWall_[celli] = 1; // no walls
+            // no walls
+            if (wallNormalDamping_)
+            {
+                fWall_[celli] = 1;
+            }
             nWall_[celli] = vector::zero;
+            yWall_[celli] = GREAT;
+            uTauWall_[celli] = 0;
             continue;
         }
         const vector d(pw - cc[celli]);
         const scalar y = mag(d);
-        const scalar nu = mu.primitiveField()[celli]/rho.primitiveField()[celli];
-        fWall_[celli] = ipe_eddy_wall_damping(y, uTau[t], nu);
         nWall_[celli] = y > 0 ? d/y : vector::zero;
-        fMin = min(fMin, fWall_[celli]);
+        yWall_[celli] = y;
+        uTauWall_[celli] = uTau[t];
+        if (wallNormalDamping_)
+        {
+            const scalar nu =
+                mu.primitiveField()[celli]/rho.primitiveField()[celli];
+            fWall_[celli] = ipe_eddy_wall_damping(y, uTau[t], nu);
+            fMin = min(fMin, fWall_[celli]);
+        }
+    }
+    if (!wallNormalDamping_)
+    {
+        // the wall-adjacent cells' y+ (the Langevin model's fits want the
+        // viscous sublayer resolved, y+ <~ 1)
+        scalar yPlusMin = GREAT, yPlusMax = 0;
+        forAll(mesh_.boundary(), patchi)
+        {
+            const fvPatch& fp = mesh_.boundary()[patchi];
+            if (!isA<wallFvPatch>(fp))
+            {
+                continue;
+            }
+            for (const label celli : fp.faceCells())
+            {
+                const scalar nu =
+                    mu.primitiveField()[celli]/rho.primitiveField()[celli];
+                const scalar yp = yWall_[celli]*uTauWall_[celli]/nu;
+                yPlusMin = min(yPlusMin, yp);
+                yPlusMax = max(yPlusMax, yp);
+            }
+        }
+        Info<< "ipe: dispersionModel " << type() << ": wall distance, normal"
+            << " and u_tau (from U" << (nut ? " and nut" : "") << " on "
+            << walls.size() << " wall triangles, "
+            << (frozenFlow ? "once: frozen flow" : "every evolution: live flow")
+            << ", t = " << mesh_.time().timeName() << "); wall cells' y+ in ["
+            << returnReduce(yPlusMin, minOp<scalar>()) << ", "
+            << returnReduce(yPlusMax, maxOp<scalar>()) << "]" << endl;
+        return;
     }
     Info<< "ipe: dispersionModel " << type() << ": wallNormalDamping,"
         << " f = 1 - exp(-0.02 y+) on the wall-normal fluctuation (u_tau from"
@@ -283,17 +331,17 @@ void Foam::ipeDispersionModel::cacheFields
     // restart), as grad(U) (EllipsoidCloud::updateGradU)
     if
     (
-        wallNormalDamping_
-     && (!frozenFlow || fWall_.size() != mesh_.nCells())
+        needsWalls()
+     && (!frozenFlow || nWall_.size() != mesh_.nCells())
     )
     {
         if (!walls)
         {
             FatalErrorInFunction
-                << "dispersionModel " << type() << " with wallNormalDamping"
-                << " needs the cloud's wall search" << abort(FatalError);
+                << "dispersionModel " << type() << " needs the cloud's wall"
+                << " search" << abort(FatalError);
         }
-        setWallDamping(frozenFlow, *walls, U, rho, mu);
+        setWallData(frozenFlow, *walls, U, rho, mu);
     }
     if (debug)
     {
@@ -308,8 +356,9 @@ void Foam::ipeDispersionModel::cacheFields
 Foam::scalar Foam::ipeDispersionModel::perturb
 (
     const label celli,
+    const point&,
     const point& x0,
-    const word& typeName,
+    const ipeParticleType& ptype,
     const label timeIndex,
     const scalar age,
     const vector& Up,
@@ -337,7 +386,7 @@ Foam::scalar Foam::ipeDispersionModel::perturb
     (
         form(),
         &site,
-        ipe_eddy_particle_key(seed_, x0.cdata(), ipe_eddy_name_key(typeName.c_str())),
+        ipe_eddy_particle_key(seed_, x0.cdata(), ipe_eddy_name_key(ptype.name().c_str())),
         timeIndex,
         age,
         Up.cdata(),

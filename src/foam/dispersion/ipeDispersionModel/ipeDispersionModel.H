@@ -21,7 +21,9 @@ Description
     the eddy lifetime or the time to cross it; the sub-step ends no later
     than the eddy, so the core's error control sees a smooth fluid. The
     velocity gradient stays the mean one. The form of u' is the derived
-    model's: ipeStochasticDispersion, ipeGradientDispersion. The physics
+    model's: ipeStochasticDispersion, ipeGradientDispersion (the continuous
+    random walk ipeLangevinDispersion, langevinDispersionRAS, overrides
+    perturb and uses this class's fields and wall data). The physics
     (lifetime, crossing time, draws, fluctuation, damping) is the C core's
     ipe_eddy (src/core/ipe_eddy.h); this class gathers the fields a parcel's
     sub-step needs there (k, epsilon, the wall damping of its cell).
@@ -87,6 +89,7 @@ SourceFiles
 #include "autoPtr.H"
 #include "runTimeSelectionTables.H"
 #include "ipe_eddy.h"
+#include "ipeParticleType.H"
 
 namespace Foam
 {
@@ -125,11 +128,14 @@ class ipeDispersionModel
         //- Damp the wall-normal fluctuation
         bool wallNormalDamping_;
 
-        //- Per cell: the damping factor f and the unit vector to the
-        //  nearest wall point (computed at the first evolution of a frozen
-        //  field, at every evolution of a live one)
+        //- Per cell: the damping factor f (wallNormalDamping only), the
+        //  unit vector to the nearest wall point, the distance to it and
+        //  u_tau of its wall face (computed at the first evolution of a
+        //  frozen field, at every evolution of a live one)
         scalarField fWall_;
         vectorField nWall_;
+        scalarField yWall_;
+        scalarField uTauWall_;
 
 
     // Private Member Functions
@@ -143,9 +149,10 @@ class ipeDispersionModel
             const bool frozenFlow
         ) const;
 
-        //- fWall_ and nWall_ from the walls and the flow; frozenFlow: for
-        //  the log (computed once, or at every evolution)
-        void setWallDamping
+        //- The wall data (nWall_, yWall_, uTauWall_, fWall_) from the
+        //  walls and the flow; frozenFlow: for the log (computed once, or
+        //  at every evolution)
+        void setWallData
         (
             const bool frozenFlow,
             const ipeWallSearch& walls,
@@ -168,10 +175,41 @@ protected:
 
     // Protected Member Functions
 
-        //- The field k of this evolution
+        //- The fields k and epsilon of this evolution
         const volScalarField& k() const
         {
             return *k_;
+        }
+        const volScalarField& epsilon() const
+        {
+            return *epsilon_;
+        }
+
+        //- Per cell: the unit vector from its centre to the nearest wall
+        //  point, the distance to it, u_tau of that wall (needsWalls())
+        const vectorField& nWall() const
+        {
+            return nWall_;
+        }
+        const scalarField& yWall() const
+        {
+            return yWall_;
+        }
+        const scalarField& uTauWall() const
+        {
+            return uTauWall_;
+        }
+
+        //- The file that selects the model (for messages)
+        const fileName& file() const
+        {
+            return file_;
+        }
+
+        //- The key of the parcels' random numbers
+        uint64_t seed() const
+        {
+            return seed_;
         }
 
         //- The form of the fluctuation (ipe_eddy_form)
@@ -207,13 +245,16 @@ public:
     // Constructors
 
         //- Construct for a cloud's mesh; subModels: the cloud's subModels
-        //  (the model's Coeffs, the file for messages), seed: its ipe.seed
+        //  (the model's Coeffs, the file for messages), seed: its ipe.seed;
+        //  damping: the Coeffs may switch wallNormalDamping (else they may
+        //  hold no entry)
         ipeDispersionModel
         (
             const word& modelName,
             const dictionary& subModels,
             const fvMesh& mesh,
-            const label seed
+            const label seed,
+            const bool damping = true
         );
 
 
@@ -241,7 +282,7 @@ public:
     // Member Functions
 
         //- Does the model need the cloud's wall search (wallNormalDamping)?
-        bool needsWalls() const
+        virtual bool needsWalls() const
         {
             return wallNormalDamping_;
         }
@@ -262,16 +303,18 @@ public:
         );
 
         //- The sub-step's perturbation. On the fluid velocity Uc at the
-        //  parcel (cell celli) add the fluctuation of the current eddy,
-        //  drawing a new one if the last has ended (its end tEnd <= the
-        //  parcel's age); xi and tEnd are the parcel's UTurb and tTurb.
-        //  Returns the time left in the eddy [s], the longest the sub-step
-        //  may be (GREAT where there is no turbulence).
+        //  parcel (position x, cell celli, released at x0, of type ptype)
+        //  add the fluctuation of the current eddy, drawing a new one if
+        //  the last has ended (its end tEnd <= the parcel's age); xi and
+        //  tEnd are the parcel's UTurb and tTurb. Returns the time left in
+        //  the eddy [s], the longest the sub-step may be (GREAT where there
+        //  is no turbulence).
         virtual scalar perturb
         (
             const label celli,
+            const point& x,
             const point& x0,
-            const word& typeName,
+            const ipeParticleType& ptype,
             const label timeIndex,
             const scalar age,
             const vector& Up,

@@ -303,7 +303,7 @@ bool Foam::EllipsoidParcel<ParcelType>::move
         const scalar tEddy = dispersion
           ? dispersion->perturb
             (
-                p.cell(), x0_, ptype.name(), cloud.db().time().timeIndex(),
+                p.cell(), x, x0_, ptype, cloud.db().time().timeIndex(),
                 p.age(), p.U(), Uc, p.UTurb(), p.tTurb()
             )
           : GREAT;

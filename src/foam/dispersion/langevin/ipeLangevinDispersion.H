@@ -1,0 +1,161 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | ipe: inhomogeneous prolate ellipsoids for OpenFOAM
+   \\    /   O peration     |
+    \\  /    A nd           | SPDX-License-Identifier: GPL-3.0-or-later
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+Class
+    Foam::ipeLangevinDispersion
+
+Description
+    ipe's dispersionModel langevinDispersionRAS: the continuous random walk
+    of the fluid velocity a parcel sees in inhomogeneous near-wall
+    turbulence, Dehbi's (2008) normalised Langevin model (doc/model.md §11),
+    all of whose physics is the C core's ipe_langevin_perturb
+    (src/core/ipe_langevin.h). Per sub-step the parcel's normalised
+    fluctuation eta (three components in the wall frame: e1 the local mean
+    flow's direction along the wall, e2 the normal into the fluid, e3 =
+    e1 x e2) is held over 0.1 T_L and then advanced exactly as an
+    Ornstein-Uhlenbeck process with the drift that keeps tracers well
+    mixed, from the statistics at the parcel:
+
+        y      the cell centre's distance to the nearest wall point,
+               corrected by the parcel's offset from the centre along the
+               wall normal (exact for a plane wall),
+        u_tau  sqrt((nu + nut)|snGrad U|) of the nearest wall face,
+        nu     mu/rho of the cell, k and epsilon (or C_mu k omega) of it.
+
+    Below y+ = 100 the rms fluctuations and T_L are the DNS fits' (Dehbi's
+    Eqs. 37-39, Kallio & Reeks' T_L); above, the isotropic k-based limit
+    sqrt(2k/3) and T_L = (2/C0) k/epsilon, C0 = 14. The drift uses the
+    parcel's response time tau_p = rho_p d_eq^2/(18 mu) (the
+    volume-equivalent sphere's). The wall data are the base class's
+    (recomputed at every evolution of a live flow, once for a frozen one).
+
+    State: eta is kept in KinematicParcel's UTurb and the end of the hold
+    (the parcel's age) in its tTurb; both are written at write times and
+    transferred between processors with the parcel, so that a restart and
+    a decomposed run continue the same walk. The random numbers of a new
+    hold are keyed by the parcel's identity and its previous eta (at the
+    first draw by the time step index), as the eddy models' (ipe_eddy_key):
+    the same in serial, on 2 ranks and after a restart, as long as the
+    trajectories are the same to the last bit.
+
+    Ellipsoids: the fluctuation enters the fluid velocity of the core's
+    sub-step; the velocity gradient, and so the rotation the fluid imposes,
+    stays the mean flow's (no fluctuating vorticity is modelled).
+
+Usage
+    \verbatim
+    subModels
+    {
+        dispersionModel langevinDispersionRAS;
+    }
+    \endverbatim
+    It takes no coefficients (a langevinDispersionRASCoeffs with any entry
+    is refused). It needs a wall patch, k and epsilon or omega of a RAS
+    model (a laminar or LES flow is refused), and resolves the viscous
+    sublayer best with wall cells at y+ <~ 1 (the log reports their range).
+
+SourceFiles
+    ipeLangevinDispersion.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef ipeLangevinDispersion_H
+#define ipeLangevinDispersion_H
+
+#include "ipeDispersionModel.H"
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                   Class ipeLangevinDispersion Declaration
+\*---------------------------------------------------------------------------*/
+
+class ipeLangevinDispersion
+:
+    public ipeDispersionModel
+{
+    // Private data
+
+        //- The carrier's rho and mu of this evolution
+        const volScalarField* rho_;
+        const volScalarField* mu_;
+
+
+protected:
+
+    //- Not used: perturb is the walk's, not an eddy's
+    virtual ipe_eddy_form form() const
+    {
+        return IPE_EDDY_STOCHASTIC;
+    }
+
+
+public:
+
+    //- Runtime type information
+    TypeName("langevinDispersionRAS");
+
+
+    // Constructors
+
+        ipeLangevinDispersion
+        (
+            const dictionary& subModels,
+            const fvMesh& mesh,
+            const label seed
+        );
+
+
+    //- Destructor
+    virtual ~ipeLangevinDispersion() = default;
+
+
+    // Member Functions
+
+        //- The walk needs the walls: y, n and u_tau
+        virtual bool needsWalls() const
+        {
+            return true;
+        }
+
+        //- The base's fields and wall data, and rho, mu; a mesh without a
+        //  wall patch is a FatalIOError
+        virtual void cacheFields
+        (
+            const bool store,
+            const bool frozenFlow,
+            const volVectorField& U,
+            const volScalarField& rho,
+            const volScalarField& mu,
+            const ipeWallSearch* walls
+        );
+
+        //- The sub-step's perturbation (ipe_langevin_perturb): xi is the
+        //  parcel's eta, tEnd the end of its hold; returns the time left in
+        //  the hold
+        virtual scalar perturb
+        (
+            const label celli,
+            const point& x,
+            const point& x0,
+            const ipeParticleType& ptype,
+            const label timeIndex,
+            const scalar age,
+            const vector& Up,
+            vector& Uc,
+            vector& xi,
+            scalar& tEnd
+        ) const;
+};
+
+
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //
