@@ -44,8 +44,12 @@ static int flow(const ipe_channel_params *p, double y, flow_at *fa, ipe_diag *d)
     fa->U = Up * p->u_tau;
     fa->dUdy = dUp * p->u_tau * p->u_tau / p->nu;
     /* bulk: k from the log layer, eps = u_tau^3 / (kappa y) (local equilibrium) */
-    const ipe_turbulence t = {fmax(y, 0.0), p->u_tau, p->nu, p->k_plus * p->u_tau * p->u_tau,
-                              p->u_tau * p->u_tau * p->u_tau / (KAPPA * fmax(y, 1e-300))};
+    const ipe_turbulence t = {fmax(y, 0.0),
+                              p->u_tau,
+                              p->nu,
+                              p->k_plus * p->u_tau * p->u_tau,
+                              p->u_tau * p->u_tau * p->u_tau / (KAPPA * fmax(y, 1e-300)),
+                              {0.0, 0.0, 0.0}}; /* a uniform bulk k */
     return ipe_langevin_stats_at(&t, &fa->st, d);
 }
 

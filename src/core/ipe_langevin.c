@@ -68,13 +68,15 @@ int ipe_langevin_stats_at(const ipe_turbulence *t, ipe_langevin_stats *s, ipe_di
     const double y_plus = t->y * t->u_tau / t->nu;
     ipe_langevin_stats out;
     out.y_plus = y_plus;
+    const double tw = t->nu / (t->u_tau * t->u_tau); /* the wall's time unit */
     if (y_plus <= IPE_LANGEVIN_YPLUS_WALL) {
         for (int i = 0; i < 3; ++i) {
             out.sigma[i] = t->u_tau * ipe_langevin_sigma_plus(y_plus, i);
         }
         /* d sigma_2/dy = u_tau d(sigma_2+)/dy+ * dy+/dy */
-        out.dsigma2 = t->u_tau * t->u_tau / t->nu * ipe_langevin_dsigma2_plus(y_plus);
-        out.T_L = ipe_langevin_TL_plus(y_plus) * t->nu / (t->u_tau * t->u_tau);
+        out.dsigma[0] = out.dsigma[2] = 0.0;
+        out.dsigma[1] = t->u_tau * t->u_tau / t->nu * ipe_langevin_dsigma2_plus(y_plus);
+        out.T_L = ipe_langevin_TL_plus(y_plus) * tw;
         out.near_wall = 1;
     } else {
         if (!isfinite(t->k) || t->k < 0.0) {
@@ -83,13 +85,38 @@ int ipe_langevin_stats_at(const ipe_turbulence *t, ipe_langevin_stats *s, ipe_di
         if (!isfinite(t->eps) || t->eps <= 0.0) {
             return bad(d, IPE_PARAM_EPSILON, "epsilon", t->eps);
         }
+        for (int i = 0; i < 3; ++i) {
+            if (!isfinite(t->dk[i])) {
+                return bad(d, IPE_PARAM_K, "grad k", t->dk[i]);
+            }
+        }
+        /* the isotropic bulk: sigma = sqrt(2k/3), d sigma/dx_i = (dk/dx_i) / (3 sigma) */
         const double sig = sqrt(2.0 * t->k / 3.0);
-        out.sigma[0] = out.sigma[1] = out.sigma[2] = sig;
-        out.dsigma2 = 0.0; /* the bulk's gradient of sqrt(2k/3) is neglected (§11.2) */
         /* T_L of a vanishing k: the wall's time scale at y+ = 100 keeps it positive */
-        out.T_L =
-            fmax(2.0 / C0_BULK * t->k / t->eps,
-                 ipe_langevin_TL_plus(IPE_LANGEVIN_YPLUS_WALL) * t->nu / (t->u_tau * t->u_tau));
+        const double TL_b =
+            fmax(2.0 / C0_BULK * t->k / t->eps, ipe_langevin_TL_plus(IPE_LANGEVIN_YPLUS_WALL) * tw);
+        for (int i = 0; i < 3; ++i) {
+            out.sigma[i] = sig;
+            out.dsigma[i] = sig > 0.0 ? t->dk[i] / (3.0 * sig) : 0.0;
+        }
+        out.T_L = TL_b;
+        if (y_plus < IPE_LANGEVIN_YPLUS_BULK) {
+            /* the blend w fits + (1 - w) bulk, w = (Y_b - y+) / (Y_b - Y_w) */
+            const double span = IPE_LANGEVIN_YPLUS_BULK - IPE_LANGEVIN_YPLUS_WALL;
+            const double w = (IPE_LANGEVIN_YPLUS_BULK - y_plus) / span;
+            const double dw = -t->u_tau / t->nu / span; /* dw/dy */
+            for (int i = 0; i < 3; ++i) {
+                const double fit = t->u_tau * ipe_langevin_sigma_plus(y_plus, i);
+                out.sigma[i] = w * fit + (1.0 - w) * sig;
+                out.dsigma[i] *= 1.0 - w;
+                if (i == 1) {
+                    out.dsigma[i] +=
+                        w * t->u_tau * t->u_tau / t->nu * ipe_langevin_dsigma2_plus(y_plus) +
+                        dw * (fit - sig);
+                }
+            }
+            out.T_L = w * ipe_langevin_TL_plus(y_plus) * tw + (1.0 - w) * TL_b;
+        }
         out.near_wall = 0;
     }
     *s = out;
@@ -103,7 +130,8 @@ void ipe_langevin_advance(const ipe_langevin_stats *s, double tau_p, double h, c
     const double one_minus_e = -expm1(-h / s->T_L), e = 1.0 - one_minus_e;
     const double noise = sqrt(one_minus_e * (1.0 + e));
     const double St = tau_p / s->T_L;
-    const double A[3] = {0.0, s->dsigma2 / (1.0 + St), 0.0};
+    const double A[3] = {s->dsigma[0] / (1.0 + St), s->dsigma[1] / (1.0 + St),
+                         s->dsigma[2] / (1.0 + St)};
     for (int i = 0; i < 3; ++i) {
         eta[i] = eta[i] * e + A[i] * s->T_L * one_minus_e + noise * xi[i];
     }
@@ -164,10 +192,17 @@ static uint64_t walk_key(uint64_t particle_key, long time_index, const double et
                           (b[0] | (b[1] << 32)) ^ ipe_random_mix(b[2] + 0x9E3779B97F4A7C15ull));
 }
 
-int ipe_langevin_perturb(const ipe_turbulence *t, const double n[3], double tau_p,
-                         uint64_t particle_key, long time_index, double age, double Uc[3],
-                         ipe_langevin_walk *w, double *left, ipe_diag *d)
+int ipe_langevin_perturb(const ipe_turbulence *t_in, const double grad_k[3], const double n[3],
+                         double tau_p, uint64_t particle_key, long time_index, double age,
+                         double Uc[3], ipe_langevin_walk *w, double *left, ipe_diag *d)
 {
+    double e1[3], e2[3], e3[3];
+    ipe_langevin_wall_frame(n, Uc, e1, e2, e3);
+    ipe_turbulence tf = *t_in;
+    tf.dk[0] = ipe_dot3(grad_k, e1);
+    tf.dk[1] = ipe_dot3(grad_k, e2);
+    tf.dk[2] = ipe_dot3(grad_k, e3);
+    const ipe_turbulence *t = &tf;
     ipe_langevin_stats s;
     if (t->u_tau == 0.0) {
         /* a wall without shear (a flow at rest there): no wall units, the bulk's limit */
@@ -181,8 +216,11 @@ int ipe_langevin_perturb(const ipe_turbulence *t, const double n[3], double tau_
             return IPE_SUCCESS;
         }
         s.y_plus = 0.0;
-        s.sigma[0] = s.sigma[1] = s.sigma[2] = sqrt(2.0 * t->k / 3.0);
-        s.dsigma2 = 0.0;
+        const double sig = sqrt(2.0 * t->k / 3.0);
+        for (int i = 0; i < 3; ++i) {
+            s.sigma[i] = sig;
+            s.dsigma[i] = t->dk[i] / (3.0 * sig);
+        }
         s.T_L = 2.0 / C0_BULK * t->k / t->eps;
         s.near_wall = 0;
     } else {
@@ -213,8 +251,7 @@ int ipe_langevin_perturb(const ipe_turbulence *t, const double n[3], double tau_
         const double floor = 1e-9 * age;
         w->t_end = age + (h > floor ? h : floor);
     }
-    double e1[3], e2[3], e3[3], u[3];
-    ipe_langevin_wall_frame(n, Uc, e1, e2, e3);
+    double u[3];
     ipe_langevin_fluctuation(&s, w->eta, e1, e2, e3, u);
     for (int i = 0; i < 3; ++i) {
         Uc[i] += u[i];

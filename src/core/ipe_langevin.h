@@ -8,10 +8,11 @@
  * component of the fluctuation is u'_i = sigma_i eta_i, and the normalised fluctuation obeys
  *   d eta_i = -eta_i dt / T_L + A_i dt + sqrt(2 / T_L) dW_i,
  * with the anisotropic rms profiles sigma_i(y+) of DNS fits below y+ = 100 and isotropic
- * sqrt(2k/3) above, and T_L from Kallio & Reeks (1989) near the wall, (2/C0) k/eps above.
- * The drift A_2 = (d sigma_2 / dy) / (1 + St), St = tau_p / T_L, is what makes fluid tracers
- * stay well mixed (without it their density tends to 1/sigma_2: they pile up at the wall);
- * A_1 = A_3 = 0. Over a step h with the coefficients frozen the equation is an
+ * sqrt(2k/3) above 150 (blended linearly in between), and T_L from Kallio & Reeks (1989) near
+ * the wall, (2/C0) k/eps above. The drift A_i = (d sigma_i / dx_i) / (1 + St), x_i along e_i,
+ * St = tau_p / T_L, is what makes fluid tracers stay well mixed (without it their density
+ * tends to 1/sigma_2: they pile up at the wall, and where k is least in the bulk); near the
+ * wall only A_2 is not 0. Over a step h with the coefficients frozen the equation is an
  * Ornstein-Uhlenbeck process and is advanced exactly, so h may exceed T_L (which is
  * 10 nu/u_tau^2 at the wall) without a stability limit and without a bias in the variance.
  * Units SI.
@@ -27,12 +28,15 @@
 extern "C" {
 #endif
 
-/* Above this wall distance in wall units the turbulence is the bulk's (isotropic). */
+/* Below this wall distance in wall units the turbulence is the DNS fits'; above
+ * IPE_LANGEVIN_YPLUS_BULK the bulk's (isotropic); in between a linear blend of the two, so that
+ * sigma has no jump (a jump in sigma is a jump in the tracers' density: doc/model.md §11.3). */
 #define IPE_LANGEVIN_YPLUS_WALL 100.0
+#define IPE_LANGEVIN_YPLUS_BULK 150.0
 
 /* A client's walk holds the fluctuation over this fraction of the local T_L (the mesh-free
  * study's step bound, ipe_channel.h): the particle sees a piecewise-constant fluid velocity
- * whose correlation time is T_L to O(hold) (doc/model.md §11.4). */
+ * whose correlation time is T_L to O(hold) (doc/model.md §11.3). */
 #define IPE_LANGEVIN_HOLD 0.1
 
 /* The turbulence at a point: the local sample of the flow fields. */
@@ -42,15 +46,16 @@ typedef struct {
     double nu;    /* kinematic viscosity [m^2 s^-1], > 0 */
     double k;     /* turbulent kinetic energy [m^2 s^-2], >= 0 (bulk) */
     double eps;   /* its dissipation rate [m^2 s^-3], > 0 where k > 0 (bulk) */
+    double dk[3]; /* dk/dx_i along the wall frame's e1, e2, e3 [m s^-2] (bulk; 0: uniform) */
 } ipe_turbulence;
 
 /* What the Langevin equation needs there. */
 typedef struct {
-    double y_plus;   /* y u_tau / nu [-] */
-    double sigma[3]; /* rms fluctuation along e1, e2, e3 [m s^-1] */
-    double dsigma2;  /* d sigma_2 / dy along e2 [s^-1] (0 in the bulk) */
-    double T_L;      /* Lagrangian integral time scale [s] */
-    int near_wall;   /* 1 below IPE_LANGEVIN_YPLUS_WALL (anisotropic fits), 0 in the bulk */
+    double y_plus;    /* y u_tau / nu [-] */
+    double sigma[3];  /* rms fluctuation along e1, e2, e3 [m s^-1] */
+    double dsigma[3]; /* d sigma_i / dx_i along e_i [s^-1] (near the wall only i = 1) */
+    double T_L;       /* Lagrangian integral time scale [s] */
+    int near_wall;    /* 1 below IPE_LANGEVIN_YPLUS_WALL (anisotropic fits), 0 in the bulk */
 } ipe_langevin_stats;
 
 /* The rms profiles in wall units, sigma_i / u_tau at y+ (i = 0 streamwise, 1 wall-normal,
@@ -61,9 +66,10 @@ double ipe_langevin_dsigma2_plus(double y_plus);
 /* T_L u_tau^2 / nu near the wall (Kallio & Reeks 1989). */
 double ipe_langevin_TL_plus(double y_plus);
 
-/* The statistics at t. IPE_SUCCESS, or IPE_EINVAL with d naming the sample's entry
- * (IPE_PARAM_WALL_DISTANCE, _U_TAU, _NU, _K, _EPSILON) when a value is negative, non-finite,
- * or (u_tau, nu; eps in the bulk) not positive (d may be NULL). */
+/* The statistics at t (above IPE_LANGEVIN_YPLUS_WALL k, eps and dk are used). IPE_SUCCESS, or
+ * IPE_EINVAL with d naming the sample's entry (IPE_PARAM_WALL_DISTANCE, _U_TAU, _NU, _K, _EPSILON)
+ * when a value is negative, non-finite, or (u_tau, nu; eps in the bulk) not positive (d may be
+ * NULL). */
 int ipe_langevin_stats_at(const ipe_turbulence *t, ipe_langevin_stats *s, ipe_diag *d);
 
 /* Advances the normalised fluctuation eta[3] over h [s] > 0 with the statistics s frozen, for a
@@ -90,8 +96,9 @@ typedef struct {
     double t_end;  /* the particle's age at which the current hold ends [s] */
 } ipe_langevin_walk;
 
-/* A client's sub-step (doc/model.md §11.4). t: the turbulence at the particle (y its own wall
- * distance; u_tau = 0: a wall without shear, then the bulk's isotropic sqrt(2k/3) and
+/* A client's sub-step (doc/model.md §11.3). t: the turbulence at the particle (y its own wall
+ * distance; its dk unused: grad_k [m s^-2] is k's gradient in the lab frame, projected on the
+ * wall frame here; u_tau = 0: a wall without shear, then the bulk's isotropic sqrt(2k/3) and
  * (2/C0) k/eps apply), n: the unit normal of the nearest wall into the fluid, tau_p: the
  * particle's response time [s], particle_key and time_index: the random key (with the previous eta
  * rounded to single precision: the draws of serial and decomposed runs, whose trajectories agree
@@ -104,9 +111,9 @@ typedef struct {
  * turbulence: k = 0 off the wall or with u_tau = 0). IPE_SUCCESS or the IPE_EINVAL of
  * ipe_langevin_stats_at (d may be NULL). */
 #define IPE_LANGEVIN_UNBOUNDED 1e15
-int ipe_langevin_perturb(const ipe_turbulence *t, const double n[3], double tau_p,
-                         uint64_t particle_key, long time_index, double age, double Uc[3],
-                         ipe_langevin_walk *w, double *left, ipe_diag *d);
+int ipe_langevin_perturb(const ipe_turbulence *t, const double grad_k[3], const double n[3],
+                         double tau_p, uint64_t particle_key, long time_index, double age,
+                         double Uc[3], ipe_langevin_walk *w, double *left, ipe_diag *d);
 
 #ifdef __cplusplus
 }

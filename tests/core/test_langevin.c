@@ -10,6 +10,9 @@
  *     uniform with the drift (fraction below y+ = 5 within 4 standard errors of 5 %), and
  *     pile up at the wall without it;
  *   - the wall frame; bad input;
+ *   - the bulk: tracers between y+ 50 and 400 where k falls from 3.5 to 1 u_tau^2 stay uniform
+ *     through the blend (y+ 100-150) and the bulk with the drift of grad sqrt(2k/3), and gather
+ *     where k is least without it;
  *   - the client's walk (ipe_langevin_perturb): holds of 0.1 T_L, the fluctuation in the wall
  *     frame, a stationary first draw, <eta(0) eta(t)> = exp(-t/T_L) over holds, the same
  *     numbers for the same key and state, no turbulence without k and shear.
@@ -37,7 +40,7 @@
 /* Wall units: u_tau = nu = 1, so y = y+ and t = t+. */
 static ipe_langevin_stats stats_plus(double y_plus)
 {
-    const ipe_turbulence t = {y_plus, 1.0, 1.0, 1.0, 1.0};
+    const ipe_turbulence t = {y_plus, 1.0, 1.0, 1.0, 1.0, {0, 0, 0}};
     ipe_langevin_stats s;
     assert_int_equal(ipe_langevin_stats_at(&t, &s, NULL), IPE_SUCCESS);
     return s;
@@ -89,7 +92,7 @@ static void test_exact_ou(void **state)
     (void)state;
     const ipe_langevin_stats s = stats_plus(200); /* bulk: no drift, T_L = k / (7 eps) */
     assert_int_equal(s.near_wall, 0);
-    assert_true(s.dsigma2 == 0.0);
+    assert_true(s.dsigma[0] == 0.0 && s.dsigma[1] == 0.0 && s.dsigma[2] == 0.0);
     const double hs[] = {0.01, 1.0, 100.0};
     for (int k = 0; k < 3; ++k) {
         const double h = hs[k] * s.T_L;
@@ -179,6 +182,57 @@ static void test_well_mixed(void **state)
     assert_true(f0 > 0.05 + 10 * se0);
 }
 
+/* Tracers in 50 < y+ < 400 (reflecting), k+ = 3.5 - 2.5 (y+ - 50)/350, eps+ = 1/(0.41 y+);
+ * with_grad 0 hides k's gradient from the drift. Fractions in four bins after t+ 6000. */
+static const double BBINS[] = {50, 100, 150, 250, 400};
+static void bulk_fractions(int with_grad, int n, double frac[4])
+{
+    uint64_t st = ipe_random_mix(11);
+    const double lo = 50, hi = 400, dkdy = -2.5 / 350, h = 1.0;
+    for (int j = 0; j < n; ++j) {
+        double y = lo + (hi - lo) * ipe_random_uniform(&st), eta[3], xi[3];
+        ipe_random_normals(&st, eta, 3);
+        for (int k = 0; k < 6000; ++k) {
+            const ipe_turbulence t = {
+                y, 1.0, 1.0, 3.5 + dkdy * (y - lo), 1 / (0.41 * y), {0, with_grad ? dkdy : 0, 0}};
+            ipe_langevin_stats s;
+            assert_int_equal(ipe_langevin_stats_at(&t, &s, NULL), IPE_SUCCESS);
+            ipe_random_normals(&st, xi, 3);
+            ipe_langevin_advance(&s, 0.0, h, xi, eta);
+            y += s.sigma[1] * eta[1] * h;
+            if (y < lo) {
+                y = 2 * lo - y;
+                eta[1] = -eta[1];
+            } else if (y > hi) {
+                y = 2 * hi - y;
+                eta[1] = -eta[1];
+            }
+        }
+        for (int b = 0; b < 4; ++b) {
+            frac[b] += (y >= BBINS[b] && y < BBINS[b + 1]) / (double)n;
+        }
+    }
+}
+
+static void test_bulk_mixed(void **state)
+{
+    (void)state;
+    const int n = 2000;
+    double f[4] = {0}, f0[4] = {0};
+    bulk_fractions(1, n, f);
+    bulk_fractions(0, n, f0);
+    for (int b = 0; b < 4; ++b) {
+        const double p = (BBINS[b + 1] - BBINS[b]) / (BBINS[4] - BBINS[0]);
+        const double se = sqrt(p * (1 - p) / n);
+        printf("# bulk y+ %3g-%3g: %.4f with grad k, %.4f without (uniform %.4f, se %.4f)\n",
+               BBINS[b], BBINS[b + 1], f[b], f0[b], p, se);
+        assert_true(fabs(f[b] - p) <= 4 * se);
+    }
+    /* without the bulk drift they gather where k (sigma) is least, by the centre */
+    const double p3 = 150.0 / 350.0;
+    assert_true(f0[3] > p3 + 5 * sqrt(p3 * (1 - p3) / n));
+}
+
 static void test_wall_frame(void **state)
 {
     (void)state;
@@ -213,12 +267,12 @@ static void test_bad_input(void **state)
         ipe_param param;
         const char *text;
     } cases[] = {
-        {{-1e-3, 0.1, 1.5e-5, 1, 1}, IPE_PARAM_WALL_DISTANCE, "wall distance = -0.001"},
-        {{NAN, 0.1, 1.5e-5, 1, 1}, IPE_PARAM_WALL_DISTANCE, "wall distance"},
-        {{1e-3, 0.0, 1.5e-5, 1, 1}, IPE_PARAM_U_TAU, "u_tau = 0"},
-        {{1e-3, 0.1, NAN, 1, 1}, IPE_PARAM_NU, "nu"},
-        {{1.0, 0.1, 1.5e-5, -1, 1}, IPE_PARAM_K, "k = -1"},             /* bulk: y+ = 6667 */
-        {{1.0, 0.1, 1.5e-5, 1, 0.0}, IPE_PARAM_EPSILON, "epsilon = 0"}, /* bulk */
+        {{-1e-3, 0.1, 1.5e-5, 1, 1, {0, 0, 0}}, IPE_PARAM_WALL_DISTANCE, "wall distance = -0.001"},
+        {{NAN, 0.1, 1.5e-5, 1, 1, {0, 0, 0}}, IPE_PARAM_WALL_DISTANCE, "wall distance"},
+        {{1e-3, 0.0, 1.5e-5, 1, 1, {0, 0, 0}}, IPE_PARAM_U_TAU, "u_tau = 0"},
+        {{1e-3, 0.1, NAN, 1, 1, {0, 0, 0}}, IPE_PARAM_NU, "nu"},
+        {{1.0, 0.1, 1.5e-5, -1, 1, {0, 0, 0}}, IPE_PARAM_K, "k = -1"}, /* bulk: y+ = 6667 */
+        {{1.0, 0.1, 1.5e-5, 1, 0.0, {0, 0, 0}}, IPE_PARAM_EPSILON, "epsilon = 0"}, /* bulk */
     };
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; ++i) {
         assert_int_equal(ipe_langevin_stats_at(&cases[i].t, &s, &d), IPE_EINVAL);
@@ -228,7 +282,7 @@ static void test_bad_input(void **state)
         }
     }
     /* near the wall k and epsilon are not used: a laminar sample there is valid */
-    const ipe_turbulence wall = {1e-5, 0.1, 1.5e-5, 0, 0};
+    const ipe_turbulence wall = {1e-5, 0.1, 1.5e-5, 0, 0, {0, 0, 0}};
     assert_int_equal(ipe_langevin_stats_at(&wall, &s, &d), IPE_SUCCESS);
     assert_int_equal(d.param, IPE_PARAM_NONE);
 }
@@ -237,13 +291,13 @@ static void test_perturb(void **state)
 {
     (void)state;
     /* bulk (y+ = 6667): isotropic sigma = sqrt(2k/3) = 1, T_L = (2/14) k/eps = 0.15 s */
-    const ipe_turbulence bulk = {1.0, 0.1, 1.5e-5, 1.5, 1.5 / 7.0 / 0.15};
-    const double n[3] = {0, 1, 0}, U[3] = {3, 0, 0};
+    const ipe_turbulence bulk = {1.0, 0.1, 1.5e-5, 1.5, 1.5 / 7.0 / 0.15, {0, 0, 0}};
+    const double n[3] = {0, 1, 0}, U[3] = {3, 0, 0}, g0[3] = {0, 0, 0};
     const double T_L = 0.15, tol = 1e-12;
     ipe_langevin_walk w = {{0, 0, 0}, 0};
     double Uc[3] = {U[0], U[1], U[2]}, left;
     ipe_diag d;
-    assert_int_equal(ipe_langevin_perturb(&bulk, n, 0.0, 42, 3, 0.0, Uc, &w, &left, &d),
+    assert_int_equal(ipe_langevin_perturb(&bulk, g0, n, 0.0, 42, 3, 0.0, Uc, &w, &left, &d),
                      IPE_SUCCESS);
     assert_true(fabs(left - IPE_LANGEVIN_HOLD * T_L) < tol && fabs(w.t_end - left) < tol);
     /* sigma = 1: u' is eta in (e1, e2, e3) = (x, y, z) */
@@ -252,7 +306,7 @@ static void test_perturb(void **state)
     /* within the hold: the same eta, the time left */
     const ipe_langevin_walk w0 = w;
     double Uc2[3] = {U[0], U[1], U[2]};
-    assert_int_equal(ipe_langevin_perturb(&bulk, n, 0.0, 42, 4, 0.01, Uc2, &w, &left, &d),
+    assert_int_equal(ipe_langevin_perturb(&bulk, g0, n, 0.0, 42, 4, 0.01, Uc2, &w, &left, &d),
                      IPE_SUCCESS);
     assert_memory_equal(&w, &w0, sizeof w);
     assert_true(fabs(left - (w0.t_end - 0.01)) < tol);
@@ -266,8 +320,9 @@ static void test_perturb(void **state)
         double eta0 = 0, age = 0;
         for (int h = 0; h <= nh; ++h) {
             double u[3] = {0, 0, 0};
-            assert_int_equal(ipe_langevin_perturb(&bulk, n, 0.0, ipe_random_mix((uint64_t)p + 1), 0,
-                                                  age, u, &v, &left, NULL),
+            assert_int_equal(ipe_langevin_perturb(&bulk, g0, n, 0.0,
+                                                  ipe_random_mix((uint64_t)p + 1), 0, age, u, &v,
+                                                  &left, NULL),
                              IPE_SUCCESS);
             if (h == 0) {
                 eta0 = v.eta[1];
@@ -288,15 +343,16 @@ static void test_perturb(void **state)
     assert_true(fabs(s0t - exp(-nh * IPE_LANGEVIN_HOLD)) < 4 * se);
 
     /* no turbulence: a wall without shear and k = 0 leaves Uc and asks for no bound */
-    const ipe_turbulence still = {1e-3, 0.0, 1.5e-5, 0.0, 0.0};
+    const ipe_turbulence still = {1e-3, 0.0, 1.5e-5, 0.0, 0.0, {0, 0, 0}};
     ipe_langevin_walk z = {{0, 0, 0}, 0};
     double Uz[3] = {U[0], U[1], U[2]};
-    assert_int_equal(ipe_langevin_perturb(&still, n, 0.0, 42, 0, 0.5, Uz, &z, &left, &d),
+    assert_int_equal(ipe_langevin_perturb(&still, g0, n, 0.0, 42, 0, 0.5, Uz, &z, &left, &d),
                      IPE_SUCCESS);
     assert_true(left == IPE_LANGEVIN_UNBOUNDED && Uz[0] == 3 && Uz[1] == 0 && z.t_end == 0.5);
     /* a bad sample is the stats' error */
-    const ipe_turbulence neg = {-1.0, 0.1, 1.5e-5, 1, 1};
-    assert_int_equal(ipe_langevin_perturb(&neg, n, 0.0, 42, 0, 0.0, Uz, &z, &left, &d), IPE_EINVAL);
+    const ipe_turbulence neg = {-1.0, 0.1, 1.5e-5, 1, 1, {0, 0, 0}};
+    assert_int_equal(ipe_langevin_perturb(&neg, g0, n, 0.0, 42, 0, 0.0, Uz, &z, &left, &d),
+                     IPE_EINVAL);
     assert_int_equal(d.param, IPE_PARAM_WALL_DISTANCE);
 }
 
@@ -306,6 +362,7 @@ int main(void)
         cmocka_unit_test(test_profiles),   cmocka_unit_test(test_exact_ou),
         cmocka_unit_test(test_well_mixed), cmocka_unit_test(test_wall_frame),
         cmocka_unit_test(test_bad_input),  cmocka_unit_test(test_perturb),
+        cmocka_unit_test(test_bulk_mixed),
     };
     return cmocka_run_group_tests_name("langevin", tests, NULL, NULL);
 }

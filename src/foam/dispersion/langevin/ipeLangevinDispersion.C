@@ -9,6 +9,7 @@
 #include "ipeLangevinDispersion.H"
 #include "addToRunTimeSelectionTable.H"
 #include "ipeWallSearch.H"
+#include "fvcGrad.H"
 #include "ipe_langevin.h"
 
 namespace Foam
@@ -65,6 +66,14 @@ void Foam::ipeLangevinDispersion::cacheFields
     ipeDispersionModel::cacheFields(store, frozenFlow, U, rho, mu, walls);
     rho_ = store ? &rho : nullptr;
     mu_ = store ? &mu : nullptr;
+    if (store)
+    {
+        gradK_.reset(new volVectorField("ipeLangevin:grad(k)", fvc::grad(k())));
+    }
+    else
+    {
+        gradK_.clear();
+    }
 }
 
 
@@ -87,13 +96,15 @@ Foam::scalar Foam::ipeLangevinDispersion::perturb
     // the parcel's own wall distance: the centre's, less its offset towards
     // the wall
     const vector offset(x - mesh_.cellCentres()[celli]);
+    const vector& gradK = gradK_->primitiveField()[celli];
     const ipe_turbulence t =
     {
         max(yWall()[celli] - (offset & toWall), scalar(0)),
         uTauWall()[celli],
         mu/rho_->primitiveField()[celli],
-        max(k().primitiveField()[celli], scalar(0)),
-        epsilon().primitiveField()[celli]
+        max(k().primitiveField()[celli] + (gradK & offset), scalar(0)),
+        epsilon().primitiveField()[celli],
+        {0, 0, 0}
     };
     const ipe_body& b = ptype.body();
     const scalar tauP = b.rho_p*b.d_eq*b.d_eq/(18*mu);
@@ -105,6 +116,7 @@ Foam::scalar Foam::ipeLangevinDispersion::perturb
     const int status = ipe_langevin_perturb
     (
         &t,
+        gradK.cdata(),
         n.cdata(),
         tauP,
         ipe_eddy_particle_key(seed(), x0.cdata(), ipe_eddy_name_key(ptype.name().c_str())),

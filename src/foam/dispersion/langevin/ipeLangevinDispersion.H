@@ -24,11 +24,15 @@ Description
                corrected by the parcel's offset from the centre along the
                wall normal (exact for a plane wall),
         u_tau  sqrt((nu + nut)|snGrad U|) of the nearest wall face,
-        nu     mu/rho of the cell, k and epsilon (or C_mu k omega) of it.
+        nu     mu/rho of the cell, epsilon (or C_mu k omega) of it,
+        k      the cell's, extended linearly to the parcel with grad k (so
+               that sigma = sqrt(2k/3) varies inside a cell as its drift
+               assumes), and grad k of the cell for the bulk's drift.
 
     Below y+ = 100 the rms fluctuations and T_L are the DNS fits' (Dehbi's
-    Eqs. 37-39, Kallio & Reeks' T_L); above, the isotropic k-based limit
-    sqrt(2k/3) and T_L = (2/C0) k/epsilon, C0 = 14. The drift uses the
+    Eqs. 37-39, Kallio & Reeks' T_L); above y+ = 150, the isotropic k-based
+    limit sqrt(2k/3), whose gradient is the drift there, and T_L = (2/C0)
+    k/epsilon, C0 = 14; a linear blend in between. The drift uses the
     parcel's response time tau_p = rho_p d_eq^2/(18 mu) (the
     volume-equivalent sphere's). The wall data are the base class's
     (recomputed at every evolution of a live flow, once for a frozen one).
@@ -84,6 +88,9 @@ class ipeLangevinDispersion
         //- The carrier's rho and mu of this evolution
         const volScalarField* rho_;
         const volScalarField* mu_;
+
+        //- grad k of this evolution
+        autoPtr<volVectorField> gradK_;
 
 
 protected:
