@@ -234,6 +234,11 @@ int ipe_langevin_perturb(const ipe_turbulence *t_in, const double grad_k[3], con
             return IPE_SUCCESS;
         }
     }
+    /* eta_i = v . e_i: the walk keeps the normalised fluctuation v = sum eta_i e_i in the lab
+     * frame, so that it stays continuous where the frame turns or flips (crossing a pipe's
+     * axis or a channel's centre plane the nearest wall changes side; kept in the frame, eta
+     * would reverse the wall-normal velocity there and trap tracers at the centre) */
+    double eta[3] = {ipe_dot3(w->eta, e1), ipe_dot3(w->eta, e2), ipe_dot3(w->eta, e3)};
     const double later = age > w->t_end ? age : w->t_end;
     if (w->t_end - age <= 1e-12 * later) {
         uint64_t state = walk_key(particle_key, time_index, w->eta);
@@ -242,17 +247,20 @@ int ipe_langevin_perturb(const ipe_turbulence *t_in, const double grad_k[3], con
         const double h = IPE_LANGEVIN_HOLD * s.T_L;
         if (w->eta[0] == 0.0 && w->eta[1] == 0.0 && w->eta[2] == 0.0) {
             for (int i = 0; i < 3; ++i) {
-                w->eta[i] = xi[i];
+                eta[i] = xi[i];
             }
         } else {
-            ipe_langevin_advance(&s, tau_p, h, xi, w->eta);
+            ipe_langevin_advance(&s, tau_p, h, xi, eta);
+        }
+        for (int i = 0; i < 3; ++i) {
+            w->eta[i] = eta[0] * e1[i] + eta[1] * e2[i] + eta[2] * e3[i];
         }
         /* a hold shorter than the age's rounding would end no sub-step */
         const double floor = 1e-9 * age;
         w->t_end = age + (h > floor ? h : floor);
     }
     double u[3];
-    ipe_langevin_fluctuation(&s, w->eta, e1, e2, e3, u);
+    ipe_langevin_fluctuation(&s, eta, e1, e2, e3, u);
     for (int i = 0; i < 3; ++i) {
         Uc[i] += u[i];
     }

@@ -92,7 +92,8 @@ void ipe_langevin_fluctuation(const ipe_langevin_stats *s, const double eta[3], 
 /* The walk of one particle, kept by the client between sub-steps (the cloud: KinematicParcel's
  * UTurb and tTurb, written and transferred with the parcel). */
 typedef struct {
-    double eta[3]; /* normalised fluctuation in the wall frame [-]; all 0: none drawn yet */
+    double eta[3]; /* normalised fluctuation sum_i eta_i e_i in the lab frame [-] (its wall-frame
+                      components eta_i are its projections); all 0: none drawn yet */
     double t_end;  /* the particle's age at which the current hold ends [s] */
 } ipe_langevin_walk;
 

@@ -14,8 +14,9 @@
  *     through the blend (y+ 100-150) and the bulk with the drift of grad sqrt(2k/3), and gather
  *     where k is least without it;
  *   - the client's walk (ipe_langevin_perturb): holds of 0.1 T_L, the fluctuation in the wall
- *     frame, a stationary first draw, <eta(0) eta(t)> = exp(-t/T_L) over holds, the same
- *     numbers for the same key and state, no turbulence without k and shear.
+ *     frame and continuous where the frame flips, a stationary first draw, <eta(0) eta(t)> =
+ * exp(-t/T_L) over holds, the same numbers for the same key and state, no turbulence without k and
+ * shear.
  */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -311,6 +312,15 @@ static void test_perturb(void **state)
     assert_memory_equal(&w, &w0, sizeof w);
     assert_true(fabs(left - (w0.t_end - 0.01)) < tol);
     assert_true(fabs(Uc2[1] - Uc[1]) < tol);
+
+    /* the other wall nearest (a channel's centre crossed within the hold): the frame flips, the
+     * fluctuation in the lab frame does not */
+    const double nflip[3] = {0, -1, 0};
+    double Uf[3] = {U[0], U[1], U[2]};
+    assert_int_equal(ipe_langevin_perturb(&bulk, g0, nflip, 0.0, 42, 4, 0.01, Uf, &w, &left, &d),
+                     IPE_SUCCESS);
+    assert_true(fabs(Uf[0] - Uc[0]) < tol && fabs(Uf[1] - Uc[1]) < tol &&
+                fabs(Uf[2] - Uc[2]) < tol);
 
     /* many walkers over 10 holds: variance 1 at the first draw and after, correlation e^-1 */
     const int np = 20000, nh = 10;

@@ -37,14 +37,15 @@ Description
     volume-equivalent sphere's). The wall data are the base class's
     (recomputed at every evolution of a live flow, once for a frozen one).
 
-    State: eta is kept in KinematicParcel's UTurb and the end of the hold
-    (the parcel's age) in its tTurb; both are written at write times and
+    State: the normalised fluctuation in the lab frame, sum_i eta_i e_i, is
+    kept in KinematicParcel's UTurb (continuous where the frame flips, as on a
+    pipe's axis) and the end of the hold (the parcel's age) in its tTurb; both are written at write times and
     transferred between processors with the parcel, so that a restart and
     a decomposed run continue the same walk. The random numbers of a new
-    hold are keyed by the parcel's identity and its previous eta (at the
-    first draw by the time step index), as the eddy models' (ipe_eddy_key):
-    the same in serial, on 2 ranks and after a restart, as long as the
-    trajectories are the same to the last bit.
+    hold are keyed by the parcel's identity, the time step index and its
+    previous UTurb rounded to single precision: the same in serial, on 2
+    ranks and after a restart for trajectories that agree to round-off, but
+    for a chance of about 1e-8 per hold.
 
     Ellipsoids: the fluctuation enters the fluid velocity of the core's
     sub-step; the velocity gradient, and so the rotation the fluid imposes,
@@ -143,7 +144,7 @@ public:
         );
 
         //- The sub-step's perturbation (ipe_langevin_perturb): xi is the
-        //  parcel's eta, tEnd the end of its hold; returns the time left in
+        //  parcel's UTurb, tEnd the end of its hold; returns the time left in
         //  the hold
         virtual scalar perturb
         (
