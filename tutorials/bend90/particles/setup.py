@@ -152,8 +152,10 @@ def main():
          os.path.join(run, "constant", "ipeCloudProperties"),
          {"TYPES": "\n".join(lines), "SEED": str(seed), "MAXAGE": "%.6g" % max_age,
           "DISPERSION": dispersion,
+          # the eddy models' wallNormalDamping (langevinDispersionRAS takes no coefficients)
           "DISPERSIONCOEFFS": ("    %sCoeffs { wallNormalDamping %s; }\n" % (dispersion, damping)
-                               if dispersion != "none" else "")})
+                               if dispersion in ("stochasticDispersionRAS", "gradientDispersionRAS")
+                               else "")})
     end = math.ceil(max_age / dt) * dt
     fill(os.path.join(HERE, "system", "controlDict"), os.path.join(run, "system", "controlDict"),
          {"ENDTIME": "%.6g" % end, "DELTAT": "%g" % dt})
