@@ -1,10 +1,11 @@
 #!/usr/bin/env python3
 """Whole-cloud cost and accuracy on the airwayBifurcation flow (bench/cloud/run).
 
-Usage: bench.py WORK OUT STAGES POSITIONS NPMAX [IPOSITIONS]
+Usage: bench.py WORK OUT STAGES POSITIONS NPMAX [IPOSITIONS] [scale=P,..] [window=K1,K2]
+                [clouds=NAME,..]
     WORK       working directory (the flow case WORK/flow is made once and reused)
     OUT        directory of the results
-    STAGES     comma-separated: cost, instructions, scaling, accuracy
+    STAGES     comma-separated: cost, instructions, scaling, accuracy, scale
     POSITIONS  release positions per particle type (ipeSeedPatch on the inlet)
     NPMAX      the largest rank count of the scaling stage (oversubscribed above
                the machine's cores: equivalence only, not speed)
@@ -38,7 +39,17 @@ Stages (every number from this run, on this machine):
             (rtol 1e-4, maxCo 0.3): the largest error over the types of the
             deposition efficiency and of the mean deposition position (by the
             tube diameter D), against CPU time.
-Writes OUT/{cost,instructions,scaling,accuracy}.csv, machine.txt and prints the
+  scale     10^3 .. 10^6 parcels released at once, one kind at a time (scale.py's
+            docstring): CPU per parcel-step in flight, peak RSS, bytes per parcel,
+            write and read-back of the lagrangian fields; scale=P,.. the release
+            positions per type (9 P parcels; default 111,1111,11111), window=K1,K2
+            the flow steps measured (default 40,100), clouds=NAME,.. a subset
+            (spheres, fibres, fibresInclusion, kinematicCloud).
+  profile   callgrind per function (profile.py) over flow steps 40-44 (pwindow=K1,K2)
+            of 27 000 parcels (ppositions=3000 per type) in flight, the same clouds:
+            results/profile.csv (top 20 functions each by exclusive instructions per
+            parcel-step) and profile_instructions.csv.
+Writes OUT/{cost,instructions,scaling,accuracy,scale}.csv, machine.txt and prints the
 tables (the README's performance section shows them).
 """
 import concurrent.futures
@@ -720,13 +731,16 @@ def stage_accuracy(work, flow, out, positions):
 
 
 def main():
-    if len(sys.argv) not in (6, 7):
+    # KEY=VALUE options of the scale stage (scale.py), after the positional arguments
+    opts = dict(a.split("=", 1) for a in sys.argv[1:] if "=" in a)
+    argv = [a for a in sys.argv if "=" not in a]
+    if len(argv) not in (6, 7):
         sys.exit(__doc__)
-    work, out = (os.path.abspath(a) for a in sys.argv[1:3])
-    stages, positions, npmax = sys.argv[3].split(","), int(sys.argv[4]), int(sys.argv[5])
-    unknown = set(stages) - {"cost", "instructions", "scaling", "accuracy"}
+    work, out = (os.path.abspath(a) for a in argv[1:3])
+    stages, positions, npmax = argv[3].split(","), int(argv[4]), int(argv[5])
+    unknown = set(stages) - {"cost", "instructions", "scaling", "accuracy", "scale", "profile"}
     if unknown:
-        fail("unknown stage(s) %s (cost, instructions, scaling, accuracy)"
+        fail("unknown stage(s) %s (cost, instructions, scaling, accuracy, scale, profile)"
              % ",".join(sorted(unknown)))
     os.makedirs(out, exist_ok=True)
     print("bench/cloud: machine: " + machine(out))
@@ -738,9 +752,20 @@ def main():
         stage_scaling(work, flow, out, positions, npmax)
     if "accuracy" in stages:
         stage_accuracy(work, flow, out, positions)
+    if "scale" in stages:
+        import scale
+        k1, k2 = (int(k) for k in opts.get("window", "40,100").split(","))
+        scale.stage_scale(work, flow, out,
+                          [int(p) for p in opts.get("scale", "111,1111,11111").split(",")],
+                          k1, k2, opts["clouds"].split(",") if opts.get("clouds") else None)
+    if "profile" in stages:
+        import scale
+        k1, k2 = (int(k) for k in opts.get("pwindow", "40,44").split(","))
+        scale.stage_profile(work, flow, out, int(opts.get("ppositions", "3000")), k1, k2,
+                            opts["clouds"].split(",") if opts.get("clouds") else None)
     if "instructions" in stages:
         stage_instructions(work, flow, out,
-                           int(sys.argv[6]) if len(sys.argv) == 7 else INSTRUCTION_POSITIONS)
+                           int(argv[6]) if len(argv) == 7 else INSTRUCTION_POSITIONS)
 
 
 if __name__ == "__main__":

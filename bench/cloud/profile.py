@@ -1,0 +1,96 @@
+#!/usr/bin/env python3
+"""Where a cloud's instructions per parcel-step go (bench/cloud, issue 26): callgrind on a
+prepared case over a few flow steps in flight, per function.
+
+Usage: profile.py CASE K1 K2 [kinematic]
+    CASE  a cloud case of the scale stage (scale.py makes them: work/runs/scale_*), set up
+          to run at least K2 + 1 flow steps
+    K1    the first flow step profiled (the release transient before it runs natively:
+          --instr-atstart=no, instrumentation switched on by callgrind_control when the
+          log shows step K1 - 1)
+    K2    the last one
+    kinematic  the case is OpenFOAM's kinematicCloud (icoUncoupledKinematicParcelFoam)
+
+Callgrind dumps after each cloud evolution (--dump-after, the cloud's evolve()), so each
+dump from the second after the switch is one whole flow step, exactly; the first, partial,
+is left out. Prints and writes CASE/profile.txt: instructions per parcel-step over steps
+K1 .. K2 (the parcels in flight at each step's start, from the log), and the top functions
+by exclusive and inclusive instructions (callgrind_annotate on the summed dumps).
+"""
+import glob
+import os
+import re
+import subprocess
+import sys
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import bench  # noqa: E402
+
+
+def profile(case, k1, k2, kinematic):
+    """(parcel-steps, instructions, {function: exclusive instructions}) of steps K1 .. K2."""
+    cmd = bench.solver(kinematic)
+    evolve = "Foam::CollidingCloud*::evolve()" if kinematic else "Foam::EllipsoidCloud*::evolve()"
+    for f in glob.glob(os.path.join(case, "callgrind.prof*")):
+        os.remove(f)
+    bench.clean_times(case)
+    cd = os.path.join(case, "system", "controlDict")
+    text = open(cd).read()
+    dt = float(re.search(r"(?m)^deltaT\s+([^;]+);", text).group(1))
+    text = re.sub(r"(?m)^(endTime\s+)[^;]+;", r"\g<1>%.12g;" % ((k2 + 1) * dt), text)
+    text = re.sub(r"(?m)^(writeInterval\s+)[^;]+;", r"\g<1>%d;" % (k2 + 1000), text)
+    open(cd, "w").write(text)
+    log = os.path.join(case, "log.profile")
+    out = os.path.join(case, "callgrind.prof")
+    with open(log, "w") as f:
+        p = subprocess.Popen(["valgrind", "--tool=callgrind", "--instr-atstart=no",
+                              "--dump-after=" + evolve, "--callgrind-out-file=" + out] + cmd,
+                             cwd=case, stdout=f, stderr=subprocess.STDOUT,
+                             stdin=subprocess.DEVNULL)
+    # step K1 - 1 starts (Time = K1 - 1 dt): switch on; its dump is partial
+    on = "Time = %.8g" % ((k1 - 1) * dt)
+    switched = False
+    while p.poll() is None:
+        if not switched and on in open(log).read():
+            subprocess.run(["callgrind_control", "-i", "on", str(p.pid)],
+                           stdout=subprocess.DEVNULL, check=True)
+            switched = True
+        time.sleep(0.2)
+    if p.returncode != 0 or not switched:
+        bench.fail("callgrind of %s failed or never reached step %d (see %s)" % (case, k1, log))
+    dumps = sorted(glob.glob(out + ".*"), key=lambda f: int(f.rsplit(".", 1)[1]))
+    # the last dump is the rest of the run (its end): the evolutions are the ones before
+    dumps = [d for d in dumps if "Trigger: Program termination" not in open(d).read(4000)]
+    steps, _ = bench.flow_steps(log, kinematic)
+    whole = dumps[1:]  # dump j (j >= 1) is step K1 - 1 + j
+    if len(whole) != k2 - k1 + 1:
+        bench.fail("%d whole evolutions dumped, %d expected" % (len(whole), k2 - k1 + 1))
+    total = sum(int(re.search(r"(?m)^summary: (\d+)", open(d).read()).group(1)) for d in whole)
+    # step k (1-based: Time = k dt) is steps[k - 1]; it moves the parcels in flight at its start
+    parcel_steps = sum(steps[k - 2][1] for k in range(k1, k2 + 1))
+    ann = subprocess.run(["callgrind_annotate", "--threshold=99", "--auto=no"] + whole,
+                         capture_output=True, text=True, check=True).stdout
+    inc = subprocess.run(["callgrind_annotate", "--inclusive=yes", "--threshold=99",
+                          "--auto=no"] + whole, capture_output=True, text=True, check=True).stdout
+    report = ("%s: steps %d-%d, %d parcel-steps, %d instructions, %.0f per parcel-step\n"
+              % (os.path.basename(case), k1, k2, parcel_steps, total, total / parcel_steps))
+    with open(os.path.join(case, "profile.txt"), "w") as f:
+        f.write(report + "\n== exclusive ==\n" + ann + "\n== inclusive ==\n" + inc)
+    print(report, end="")
+    functions = {}
+    for m in re.finditer(r"(?m)^\s*([\d,]+) \(\s*[\d.]+%\)\s+(?:\S+:)?(.+?)(?: \[[^]]*\])?$", ann):
+        name = m.group(2).strip()
+        functions[name] = functions.get(name, 0) + int(m.group(1).replace(",", ""))
+    return parcel_steps, total, functions
+
+
+def main():
+    if len(sys.argv) not in (4, 5):
+        sys.exit(__doc__)
+    profile(os.path.abspath(sys.argv[1]), int(sys.argv[2]), int(sys.argv[3]),
+            len(sys.argv) == 5 and sys.argv[4] == "kinematic")
+
+
+if __name__ == "__main__":
+    main()
