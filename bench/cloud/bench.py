@@ -43,8 +43,9 @@ Stages (every number from this run, on this machine):
             docstring): CPU per parcel-step in flight, peak RSS, bytes per parcel,
             write and read-back of the lagrangian fields; scale=P,.. the release
             positions per type (9 P parcels; default 111,1111,11111), window=K1,K2
-            the flow steps measured (default 40,100), clouds=NAME,.. a subset
-            (spheres, fibres, fibresInclusion, kinematicCloud).
+            the flow steps measured (default 40,70), clouds=NAME,.. a subset
+            (spheres, fibres, fibresInclusion, kinematicCloud), files=no: no restarts
+            (no read-back, no binary write).
   profile   callgrind per function (profile.py) over flow steps 40-44 (pwindow=K1,K2)
             of 27 000 parcels (ppositions=3000 per type) in flight, the same clouds:
             results/profile.csv (top 20 functions each by exclusive instructions per
@@ -754,10 +755,11 @@ def main():
         stage_accuracy(work, flow, out, positions)
     if "scale" in stages:
         import scale
-        k1, k2 = (int(k) for k in opts.get("window", "40,100").split(","))
+        k1, k2 = (int(k) for k in opts.get("window", "40,70").split(","))
         scale.stage_scale(work, flow, out,
                           [int(p) for p in opts.get("scale", "111,1111,11111").split(",")],
-                          k1, k2, opts["clouds"].split(",") if opts.get("clouds") else None)
+                          k1, k2, opts["clouds"].split(",") if opts.get("clouds") else None,
+                          opts.get("files", "yes") == "yes")
     if "profile" in stages:
         import scale
         k1, k2 = (int(k) for k in opts.get("pwindow", "40,44").split(","))

@@ -19,6 +19,7 @@ by exclusive and inclusive instructions (callgrind_annotate on the summed dumps)
 """
 import glob
 import os
+import pwd
 import re
 import subprocess
 import sys
@@ -53,8 +54,17 @@ def profile(case, k1, k2, kinematic):
     switched = False
     while p.poll() is None:
         if not switched and on in open(log).read():
-            subprocess.run(["callgrind_control", "-i", "on", str(p.pid)],
-                           stdout=subprocess.DEVNULL, check=True)
+            # vgdb finds the process by its user's name, which valgrind takes from the
+            # password database and vgdb from USER
+            env = dict(os.environ, USER=pwd.getpwuid(os.getuid()).pw_name)
+            # (its vgdb may outlive it, holding its output open: a file, not a pipe)
+            ctl = os.path.join(case, "log.callgrind_control")
+            with open(ctl, "w") as f:
+                rc = subprocess.call(["callgrind_control", "-i", "on", str(p.pid)], env=env,
+                                     stdout=f, stderr=subprocess.STDOUT)
+            if rc != 0 or "OK." not in open(ctl).read():
+                p.kill()
+                bench.fail("callgrind_control -i on failed (see %s)" % ctl)
             switched = True
         time.sleep(0.2)
     if p.returncode != 0 or not switched:

@@ -10,7 +10,7 @@ frozen bifurcation flow, flow step 2e-4 s, maxCo 0.3, U cellPoint, and run for K
 The window. Released at rest, the parcels accelerate over a few relaxation times (tau =
 Stk D / U_in <= 2.4 ms = 12 steps for Stk 0.5), when ipe's adaptive sub-steps are most
 numerous; the fastest ones reach the carina after ~60 steps (~12 ms on the axis) and the
-deposits begin there. The window is flow steps K1 .. K2 (default 40 .. 100: past three
+deposits begin there. The window is flow steps K1 .. K2 (default 40 .. 70: past three
 relaxation times of the largest type and before the first carina deposits); the stage
 prints the fraction in flight over the window and stops if it falls below 99 %. Both clouds
 count only the parcels in flight (kinematicCloud's walls escape, so that it keeps no stuck
@@ -27,6 +27,7 @@ step's CPU less a flow step's, read time = the first step's CPU less a flow step
 less the same at the smallest cloud (mesh, flow field and set-up, which do not scale with
 the parcels).
 """
+import csv
 import os
 import re
 import subprocess
@@ -74,6 +75,8 @@ def make_case(work, flow, label, name, mr, sph, positions, k2, spheres_case):
     """The case of one cloud at one size, set up to run K2 + 2 steps and write the last."""
     tag = "scale_%s_%d" % (name, positions)
     if mr is None:  # kinematicCloud on the ipe spheres' positions and sizes, walls escaping
+        if not spheres_case or not os.path.isfile(os.path.join(spheres_case, "types.csv")):
+            bench.fail("kinematicCloud needs the ipe spheres' case, not %r" % (spheres_case,))
         case = bench.kinematic_case(work, spheres_case, tag, "0.3", "analytical")
         props = os.path.join(case, "constant", "kinematicCloudProperties")
         text = open(props).read().replace("wall    { type stick; }", "wall    { type escape; }")
@@ -107,7 +110,7 @@ def restart(case, cmd, dt, fmt, log):
     return et[0], et[1] - et[0]
 
 
-def measure(label, kinematic, case, dt, positions, k1, k2):
+def measure(label, kinematic, case, dt, positions, k1, k2, files=True):
     cmd = bench.solver(kinematic)
     print("bench/cloud: scale: %s, %d parcels ..." % (label, 9 * positions), flush=True)
     bench.clean_times(case)
@@ -121,11 +124,13 @@ def measure(label, kinematic, case, dt, positions, k1, k2):
     step = cpu / (k2 - k1)
     write_ascii = steps[k2 + 1][2] - steps[k2][2] - step
     ascii_bytes = dir_bytes(cloud_dir(case, kinematic))
-    first, second = restart(case, cmd, dt, "binary", "log.restartBinary")
-    read_ascii, write_binary = first - step, second - step
-    binary_bytes = dir_bytes(cloud_dir(case, kinematic))
-    first, _ = restart(case, cmd, dt, "ascii", "log.restartAscii")
-    read_binary = first - step
+    read_ascii = write_binary = binary_bytes = read_binary = "-"
+    if files:
+        first, second = restart(case, cmd, dt, "binary", "log.restartBinary")
+        read_ascii, write_binary = first - step, second - step
+        binary_bytes = dir_bytes(cloud_dir(case, kinematic))
+        first, _ = restart(case, cmd, dt, "ascii", "log.restartAscii")
+        read_binary = first - step
     return {"cloud": label, "integration": "analytical" if kinematic else "etd2",
             "parcels": parcels, "us_per_parcel_step": 1e6 * cpu / parcel_steps,
             "peak_rss_bytes": rss, "window_steps": "%d-%d" % (k1, k2),
@@ -138,16 +143,14 @@ def measure(label, kinematic, case, dt, positions, k1, k2):
             "ascii_bytes": ascii_bytes, "binary_bytes": binary_bytes}
 
 
-def stage_scale(work, flow, out, sizes, k1=40, k2=100, clouds=None):
+def stage_scale(work, flow, out, sizes, k1=40, k2=70, clouds=None, files=True):
     """sizes: release positions per type (9 per position: 111 -> 999 parcels); clouds: the
-    names to run (spheres, fibres, fibresInclusion, kinematicCloud; default all). Appends to (replacing the same rows of) OUT/scale.csv, so
+    names to run (spheres, fibres, fibresInclusion, kinematicCloud; default all); files:
+    the restarts that measure the read-back and the binary write (else only the ASCII
+    write of the run itself). Appends to (replacing the same rows of) OUT/scale.csv, so
     that the 10^6 rows can be run on their own."""
     rows = {}
     path = os.path.join(out, "scale.csv")
-    if os.path.isfile(path):
-        import csv
-        for r in csv.DictReader(open(path)):
-            rows[(r["cloud"], int(r["parcels"]))] = r
     for positions in sizes:
         cases = {}
         for label, name, mr, sph in CLOUDS:
@@ -159,7 +162,8 @@ def stage_scale(work, flow, out, sizes, k1=40, k2=100, clouds=None):
         for label, name, mr, sph in CLOUDS:
             if clouds and name not in clouds:
                 continue
-            r = measure(label, mr is None, cases[name][0], cases[name][1], positions, k1, k2)
+            r = measure(label, mr is None, cases[name][0], cases[name][1], positions, k1, k2,
+                        files)
             if r["in_flight_fraction"] < 0.99:
                 bench.fail("%s at %d parcels: %.4f in flight over steps %d-%d (< 0.99):"
                            " choose an earlier window" % (label, r["parcels"],
@@ -178,7 +182,14 @@ def fmt(v):
     return str(v)
 
 
-def write(path, rows):
+def write(path, mine):
+    """OUT/scale.csv: the rows already there (another run of the stage may be writing too),
+    this run's replacing the same (cloud, parcels)."""
+    rows = {}
+    if os.path.isfile(path):
+        for r in csv.DictReader(open(path)):
+            rows[(r["cloud"], int(r["parcels"]))] = r
+    rows.update(mine)
     order = [c[0] for c in CLOUDS]
     keys = sorted(rows, key=lambda k: (order.index(k[0]), k[1]))
     out = [[fmt(rows[k][h]) for h in HEADER] for k in keys]
@@ -206,7 +217,7 @@ def stage_profile(work, flow, out, positions=3000, k1=40, k2=44, clouds=None, to
     for label, name, mr, sph in CLOUDS:
         if not clouds or name in clouds or (name == "spheres" and "kinematicCloud" in clouds):
             cases[name] = make_case(work, flow, label, name, mr, sph, positions, k2,
-                                    cases.get("spheres", (None,))[0])[0]
+                                    cases.get("spheres"))[0]
     jobs = [(label, name, mr is None) for label, name, mr, _ in CLOUDS
             if not clouds or name in clouds]
 
