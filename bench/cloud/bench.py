@@ -50,6 +50,9 @@ Stages (every number from this run, on this machine):
             of 27 000 parcels (ppositions=3000 per type) in flight, the same clouds:
             results/profile.csv (top 20 functions each by exclusive instructions per
             parcel-step) and profile_instructions.csv.
+  predict   the particle-work speed-up bound at 4 .. 128 ranks of the simple,
+            hierarchical and work-weighted decompositions, from a pilot's sub-steps
+            per cell per interval (predict.py): results/predicted.csv.
 Writes OUT/{cost,instructions,scaling,accuracy,scale}.csv, machine.txt and prints the
 tables (the README's performance section shows them).
 """
@@ -739,9 +742,11 @@ def main():
         sys.exit(__doc__)
     work, out = (os.path.abspath(a) for a in argv[1:3])
     stages, positions, npmax = argv[3].split(","), int(argv[4]), int(argv[5])
-    unknown = set(stages) - {"cost", "instructions", "scaling", "accuracy", "scale", "profile"}
+    unknown = set(stages) - {"cost", "instructions", "scaling", "accuracy", "scale", "profile",
+                             "predict"}
     if unknown:
-        fail("unknown stage(s) %s (cost, instructions, scaling, accuracy, scale, profile)"
+        fail("unknown stage(s) %s (cost, instructions, scaling, accuracy, scale, profile,"
+             " predict)"
              % ",".join(sorted(unknown)))
     os.makedirs(out, exist_ok=True)
     print("bench/cloud: machine: " + machine(out))
@@ -765,6 +770,9 @@ def main():
         k1, k2 = (int(k) for k in opts.get("pwindow", "40,44").split(","))
         scale.stage_profile(work, flow, out, int(opts.get("ppositions", "3000")), k1, k2,
                             opts["clouds"].split(",") if opts.get("clouds") else None)
+    if "predict" in stages:
+        import predict
+        predict.stage_predict(work, flow, out)
     if "instructions" in stages:
         stage_instructions(work, flow, out,
                            int(argv[6]) if len(argv) == 7 else INSTRUCTION_POSITIONS)

@@ -11,9 +11,10 @@ Usage: profile.py CASE K1 K2 [kinematic]
     K2    the last one
     kinematic  the case is OpenFOAM's kinematicCloud (icoUncoupledKinematicParcelFoam)
 
-Callgrind dumps after each cloud evolution (--dump-after, the cloud's evolve()), so each
+Callgrind dumps before each time increment (--dump-before Foam::Time::operator++), so each
 dump from the second after the switch is one whole flow step, exactly; the first, partial,
-is left out. Prints and writes CASE/profile.txt: instructions per parcel-step over steps
+is left out. A case already profiled (its log ends, its dumps are there) is annotated again,
+not rerun. Prints and writes CASE/profile.txt: instructions per parcel-step over steps
 K1 .. K2 (the parcels in flight at each step's start, from the log), and the top functions
 by exclusive and inclusive instructions (callgrind_annotate on the summed dumps).
 """
@@ -32,8 +33,16 @@ import bench  # noqa: E402
 def profile(case, k1, k2, kinematic):
     """(parcel-steps, instructions, {function: exclusive instructions}) of steps K1 .. K2."""
     cmd = bench.solver(kinematic)
-    evolve = "Foam::CollidingCloud*::evolve()" if kinematic else "Foam::EllipsoidCloud*::evolve()"
-    for f in glob.glob(os.path.join(case, "callgrind.prof*")):
+    log = os.path.join(case, "log.profile")
+    out = os.path.join(case, "callgrind.prof")
+    if not (os.path.isfile(log) and "\nEnd" in open(log).read() and glob.glob(out + ".*")):
+        run(case, cmd, k1, k2, log, out)
+    return annotate(case, k1, k2, kinematic, log, out)
+
+
+def run(case, cmd, k1, k2, log, out):
+    """Callgrind of cmd in case, instrumented from step K1 - 1 on, a dump per flow step."""
+    for f in glob.glob(out + "*"):
         os.remove(f)
     bench.clean_times(case)
     cd = os.path.join(case, "system", "controlDict")
@@ -42,11 +51,12 @@ def profile(case, k1, k2, kinematic):
     text = re.sub(r"(?m)^(endTime\s+)[^;]+;", r"\g<1>%.12g;" % ((k2 + 1) * dt), text)
     text = re.sub(r"(?m)^(writeInterval\s+)[^;]+;", r"\g<1>%d;" % (k2 + 1000), text)
     open(cd, "w").write(text)
-    log = os.path.join(case, "log.profile")
-    out = os.path.join(case, "callgrind.prof")
     with open(log, "w") as f:
+        # a dump before each time increment: one whole flow step (the solver's own functions
+        # may be inlined or, kinematicCloud's, stripped of their names: Time is in a library)
         p = subprocess.Popen(["valgrind", "--tool=callgrind", "--instr-atstart=no",
-                              "--dump-after=" + evolve, "--callgrind-out-file=" + out] + cmd,
+                              "--dump-before=Foam::Time::operator++()",
+                              "--callgrind-out-file=" + out] + cmd,
                              cwd=case, stdout=f, stderr=subprocess.STDOUT,
                              stdin=subprocess.DEVNULL)
     # step K1 - 1 starts (Time = K1 - 1 dt): switch on; its dump is partial
@@ -69,13 +79,18 @@ def profile(case, k1, k2, kinematic):
         time.sleep(0.2)
     if p.returncode != 0 or not switched:
         bench.fail("callgrind of %s failed or never reached step %d (see %s)" % (case, k1, log))
+
+
+def annotate(case, k1, k2, kinematic, log, out):
     dumps = sorted(glob.glob(out + ".*"), key=lambda f: int(f.rsplit(".", 1)[1]))
     # the last dump is the rest of the run (its end): the evolutions are the ones before
     dumps = [d for d in dumps if "Trigger: Program termination" not in open(d).read(4000)]
     steps, _ = bench.flow_steps(log, kinematic)
-    whole = dumps[1:]  # dump j (j >= 1) is step K1 - 1 + j
+    # dump 0: the rest of step K1 - 1 after the switch; then steps K1 .. K2 (and K2 + 1
+    # with --dump-after)
+    whole = dumps[1:k2 - k1 + 2]
     if len(whole) != k2 - k1 + 1:
-        bench.fail("%d whole evolutions dumped, %d expected" % (len(whole), k2 - k1 + 1))
+        bench.fail("%d whole flow steps dumped, %d expected" % (len(whole), k2 - k1 + 1))
     total = sum(int(re.search(r"(?m)^summary: (\d+)", open(d).read()).group(1)) for d in whole)
     # step k (1-based: Time = k dt) is steps[k - 1]; it moves the parcels in flight at its start
     parcel_steps = sum(steps[k - 2][1] for k in range(k1, k2 + 1))

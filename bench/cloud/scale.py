@@ -216,8 +216,12 @@ def stage_profile(work, flow, out, positions=3000, k1=40, k2=44, clouds=None, to
     cases = {}
     for label, name, mr, sph in CLOUDS:
         if not clouds or name in clouds or (name == "spheres" and "kinematicCloud" in clouds):
-            cases[name] = make_case(work, flow, label, name, mr, sph, positions, k2,
-                                    cases.get("spheres"))[0]
+            case = os.path.join(work, "runs", "scale_%s_%d" % (name, positions))
+            # a case made by an earlier run of the stage is the same (profile.py sets its end)
+            if not os.path.isfile(os.path.join(case, "types.csv")):
+                case = make_case(work, flow, label, name, mr, sph, positions, k2,
+                                 cases.get("spheres"))[0]
+            cases[name] = case
     jobs = [(label, name, mr is None) for label, name, mr, _ in CLOUDS
             if not clouds or name in clouds]
 
@@ -246,3 +250,34 @@ def stage_profile(work, flow, out, positions=3000, k1=40, k2=44, clouds=None, to
     bench.table("Instructions per parcel-step in flight (callgrind, steps %d-%d):" % (k1, k2),
                 ["cloud", "integration", "parcels", "steps", "parcel-steps", "instructions",
                  "per parcel-step"], totals)
+
+
+def markdown(path):
+    """The README's table of OUT/scale.csv: write and read times net of the smallest cloud's
+    (the mesh, the flow field and the set-up)."""
+    rows = list(csv.DictReader(open(path)))
+    base = {}
+    for r in rows:
+        if r["cloud"] not in base or int(r["parcels"]) < int(base[r["cloud"]]["parcels"]):
+            base[r["cloud"]] = r
+
+    def net(r, k):
+        try:
+            return "%.2f" % (float(r[k]) - float(base[r["cloud"]][k]))
+        except ValueError:
+            return "-"
+
+    lines = ["| cloud | parcels | us/parcel-step | sub-steps/parcel-step | in flight | peak RSS [MB] |"
+             " write ASCII [s] | read ASCII [s] | write binary [s] | read binary [s] |"
+             " ASCII [B/parcel] | binary [B/parcel] |", "|" + " --- |" * 12]
+    for r in rows:
+        n = int(r["parcels"])
+        small = r is base[r["cloud"]]
+        lines.append("| %s | %d | %s | %s | %.4f | %.0f | %s | %s | %s | %s | %.0f | %s |" % (
+            r["cloud"], n, r["us_per_parcel_step"], r["sub_steps_per_parcel_step"],
+            float(r["in_flight_fraction"]), int(r["peak_rss_bytes"]) / 2 ** 20,
+            *(("(base)",) * 4 if small else [net(r, k) for k in (
+                "write_ascii_s", "read_ascii_s", "write_binary_s", "read_binary_s")]),
+            int(r["ascii_bytes"]) / n,
+            "%.0f" % (int(r["binary_bytes"]) / n) if r["binary_bytes"] != "-" else "-"))
+    return "\n".join(lines)
