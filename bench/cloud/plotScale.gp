@@ -1,5 +1,5 @@
 # bench/cloud: the scale stage (scale.csv of scale.py): CPU per parcel-step in flight and
-# peak RSS per parcel against the parcels released at once, one curve per cloud.
+# peak RSS against the parcels released at once, one curve per cloud.
 #   gnuplot -e "dir='results'" plotScale.gp
 if (!exists("dir")) dir = 'results'
 set datafile separator ','
@@ -18,9 +18,8 @@ set ylabel 'CPU per parcel-step in flight [us]'
 set yrange [0:*]
 plot for [i=1:4] dir.'/scale.csv' every ::1 using (is(name(i)) ? $3 : NaN):4 \
     with linespoints pt 7 lw 2 title name(i)
-set ylabel 'peak RSS / parcels [bytes]'
-set logscale y
-set yrange [*:*]
-plot for [i=1:4] dir.'/scale.csv' every ::1 using (is(name(i)) ? $3 : NaN):($5/$3) \
+set ylabel 'peak RSS [MB]'
+set yrange [0:*]
+plot for [i=1:4] dir.'/scale.csv' every ::1 using (is(name(i)) ? $3 : NaN):($5/2**20) \
     with linespoints pt 7 lw 2 title name(i)
 unset multiplot

@@ -46,7 +46,7 @@ def decomposition(case, n, method, dirs):
     return [int(v[0]) for v in bench.read_field(path)]
 
 
-def stage_predict(work, flow, out, positions=1111, steps=600, every=20):
+def stage_predict(work, flow, out, positions=333, steps=600, every=20):
     case, _ = scale.make_case(work, flow, "ipe fibres", "fibres", "(0)", False, positions,
                               steps - 2, None)
     props = os.path.join(case, "constant", "ipeCloudProperties")

@@ -104,7 +104,9 @@ def annotate(case, k1, k2, kinematic, log, out):
         f.write(report + "\n== exclusive ==\n" + ann + "\n== inclusive ==\n" + inc)
     print(report, end="")
     functions = {}
-    for m in re.finditer(r"(?m)^\s*([\d,]+) \(\s*[\d.]+%\)\s+(?:\S+:)?(.+?)(?: \[[^]]*\])?$", ann):
+    # "1,234 ( 5.67%)  file:function [object]"; the file has no colon, the function may
+    for m in re.finditer(r"(?m)^\s*([\d,]+) \(\s*[\d.]+%\)\s+[^:\s]+:(.+?)(?: \[[^]]*\])?$",
+                         ann):
         name = m.group(2).strip()
         functions[name] = functions.get(name, 0) + int(m.group(1).replace(",", ""))
     return parcel_steps, total, functions

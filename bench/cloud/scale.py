@@ -239,7 +239,10 @@ def stage_profile(work, flow, out, positions=3000, k1=40, k2=44, clouds=None, to
                        "%d-%d" % (k1, k2), ps, total, "%.0f" % (total / ps)])
         merged = {}
         for f, n in functions.items():
-            merged[short(f)] = merged.get(short(f), 0) + n
+            # the solver's own code where its binary has no symbols (Debian's OpenFOAM
+            # solvers: kinematicCloud's templates are compiled into the solver)
+            key = "(solver binary, no symbols)" if f.startswith("0x") else short(f)
+            merged[key] = merged.get(key, 0) + n
         for f, n in sorted(merged.items(), key=lambda x: -x[1])[:top]:
             rows.append([label, f, "%.0f" % (n / ps), "%.3f" % (n / total)])
     bench.write_csv(os.path.join(out, "profile_instructions.csv"),
