@@ -40,35 +40,24 @@ def decomposition(case, n, method, dirs):
         bench.run(["ipeWorkDecomposition"], case, "log.ipeWorkDecomposition")
         path = os.path.join(case, "constant", "cellDecomposition")
     else:
-        bench.run(["decomposePar", "-dry-run", "-cellDist", "-time", "0"], case,
-                  "log.decomposePar")
-        path = os.path.join(case, "0", "cellDist")
+        bench.run(["decomposePar", "-dry-run", "-cellDist"], case, "log.decomposePar")
+        path = os.path.join(case, bench.last_time(case), "cellDist")  # dry-run: the latest
     return [int(v[0]) for v in bench.read_field(path)]
 
 
 def stage_predict(work, flow, out, positions=333, steps=600, every=20):
-    case, _ = scale.make_case(work, flow, "ipe fibres", "fibres", "(0)", False, positions,
-                              steps - 2, None)
-    props = os.path.join(case, "constant", "ipeCloudProperties")
-    text, n = re.subn(r"(?m)^(\s*interception\s+\w+;)", r"\g<1>\n    writeSubSteps yes;",
-                      open(props).read(), count=1)
-    if n != 1:
-        bench.fail("no interception entry in %s" % props)
-    with open(props, "w") as f:
-        f.write(text)
-    scale.set_entries(os.path.join(case, "system", "controlDict"),
-                      {"writeInterval": str(every)})
-    print("bench/cloud: predict: pilot, %d parcels, %d steps ..." % (9 * positions, steps),
-          flush=True)
-    bench.clean_times(case)
-    bench.run(["ipeParcelFoam"], case, "log.run")
-    times = sorted((t for t in os.listdir(case) if re.fullmatch(r"[0-9.eE+-]+", t) and t != "0"),
-                   key=float)
+    case = os.path.join(work, "runs", "scale_fibres_%d" % positions)
+    log = os.path.join(case, "log.run")
+    if os.path.isfile(log) and "writeSubSteps 1" in open(log).read() and "\nEnd" in open(log).read():
+        print("bench/cloud: predict: the pilot of an earlier run (%s)" % case, flush=True)
+    else:
+        pilot(work, flow, positions, steps, every)
+    times = sorted((t for t in os.listdir(case) if re.fullmatch(r"[0-9.eE+-]+", t) and t != "0"
+                    and os.path.isfile(os.path.join(case, t, "ipeCloud:subSteps"))), key=float)
     cum = [[v[0] for v in bench.read_field(os.path.join(case, t, "ipeCloud:subSteps"))]
            for t in times]
     work_per = [[b - a for a, b in zip(prev, cur)]
                 for prev, cur in zip([[0.0] * len(cum[0])] + cum[:-1], cum)]
-    # ipeWorkDecomposition weighs by the latest time's field: the whole pilot
     header = ["ranks", "decomposition", "n", "bound per interval", "bound whole run",
               "cells busiest / mean"]
     rows = []
@@ -92,8 +81,25 @@ def stage_predict(work, flow, out, positions=333, steps=600, every=20):
             rows.append([n, label, "(%s)" % LAYOUT[n], "%.1f" % (total / busiest),
                          "%.1f" % (sum(whole) / max(whole)),
                          "%.2f" % (max(cells) * n / len(d))])
-    for t in times:  # the pilot's fields are large
-        shutil.rmtree(os.path.join(case, t))
     bench.write_csv(os.path.join(out, "predicted.csv"), header, rows)
     bench.table("Predicted particle-work speed-up bound (pilot: %d fibres, %d steps, intervals"
                 " of %d):" % (9 * positions, steps, every), header, rows)
+
+
+def pilot(work, flow, positions, steps, every):
+    """The pilot: ipe fibres with writeSubSteps, written every EVERY steps."""
+    case, _ = scale.make_case(work, flow, "ipe fibres", "fibres", "(0)", False, positions,
+                              steps - 2, None)
+    props = os.path.join(case, "constant", "ipeCloudProperties")
+    text, n = re.subn(r"(?m)^(\s*interception\s+\w+;)", r"\g<1>\n    writeSubSteps yes;",
+                      open(props).read(), count=1)
+    if n != 1:
+        bench.fail("no interception entry in %s" % props)
+    with open(props, "w") as f:
+        f.write(text)
+    scale.set_entries(os.path.join(case, "system", "controlDict"),
+                      {"writeInterval": str(every)})
+    print("bench/cloud: predict: pilot, %d parcels, %d steps ..." % (9 * positions, steps),
+          flush=True)
+    bench.clean_times(case)
+    bench.run(["ipeParcelFoam"], case, "log.run")

@@ -16,7 +16,7 @@ dump from the second after the switch is one whole flow step, exactly; the first
 is left out. A case already profiled (its log ends, its dumps are there) is annotated again,
 not rerun. Prints and writes CASE/profile.txt: instructions per parcel-step over steps
 K1 .. K2 (the parcels in flight at each step's start, from the log), and the top functions
-by exclusive and inclusive instructions (callgrind_annotate on the summed dumps).
+by exclusive and inclusive instructions (callgrind_annotate of each dump, summed).
 """
 import glob
 import os
@@ -94,21 +94,28 @@ def annotate(case, k1, k2, kinematic, log, out):
     total = sum(int(re.search(r"(?m)^summary: (\d+)", open(d).read()).group(1)) for d in whole)
     # step k (1-based: Time = k dt) is steps[k - 1]; it moves the parcels in flight at its start
     parcel_steps = sum(steps[k - 2][1] for k in range(k1, k2 + 1))
-    ann = subprocess.run(["callgrind_annotate", "--threshold=99", "--auto=no"] + whole,
-                         capture_output=True, text=True, check=True).stdout
-    inc = subprocess.run(["callgrind_annotate", "--inclusive=yes", "--threshold=99",
-                          "--auto=no"] + whole, capture_output=True, text=True, check=True).stdout
+    # callgrind_annotate reads one profile (further arguments are source files): each dump
+    # on its own, the functions summed over them
+    functions, inclusive = {}, {}
+    for d in whole:
+        for opt, into in (("no", functions), ("yes", inclusive)):
+            ann = subprocess.run(["callgrind_annotate", "--inclusive=" + opt, "--threshold=99",
+                                  "--auto=no", d], capture_output=True, text=True,
+                                 check=True).stdout
+            # "1,234 ( 5.67%)  file:function [object]"; the file has no colon, the function may
+            for m in re.finditer(
+                    r"(?m)^\s*([\d,]+) \(\s*[\d.]+%\)\s+[^:\s]+:(.+?)(?: \[[^]]*\])?$", ann):
+                name = m.group(2).strip()
+                into[name] = into.get(name, 0) + int(m.group(1).replace(",", ""))
     report = ("%s: steps %d-%d, %d parcel-steps, %d instructions, %.0f per parcel-step\n"
               % (os.path.basename(case), k1, k2, parcel_steps, total, total / parcel_steps))
     with open(os.path.join(case, "profile.txt"), "w") as f:
-        f.write(report + "\n== exclusive ==\n" + ann + "\n== inclusive ==\n" + inc)
+        f.write(report)
+        for what, table in (("exclusive", functions), ("inclusive", inclusive)):
+            f.write("\n== %s, per parcel-step ==\n" % what)
+            for name, n in sorted(table.items(), key=lambda x: -x[1]):
+                f.write("%10.1f  %5.2f%%  %s\n" % (n / parcel_steps, 100.0 * n / total, name))
     print(report, end="")
-    functions = {}
-    # "1,234 ( 5.67%)  file:function [object]"; the file has no colon, the function may
-    for m in re.finditer(r"(?m)^\s*([\d,]+) \(\s*[\d.]+%\)\s+[^:\s]+:(.+?)(?: \[[^]]*\])?$",
-                         ann):
-        name = m.group(2).strip()
-        functions[name] = functions.get(name, 0) + int(m.group(1).replace(",", ""))
     return parcel_steps, total, functions
 
 
