@@ -52,7 +52,8 @@ Stages (every number from this run, on this machine):
             parcel-step) and profile_instructions.csv.
   predict   the particle-work speed-up bound at 4 .. 128 ranks of the simple,
             hierarchical and work-weighted decompositions, from a pilot's sub-steps
-            per cell per interval (predict.py): results/predicted.csv.
+            per cell per interval (2 997 fibres at once, 600 steps; predict.py):
+            results/predicted.csv.
 Writes OUT/{cost,instructions,scaling,accuracy,scale}.csv, machine.txt and prints the
 tables (the README's performance section shows them).
 """
