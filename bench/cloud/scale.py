@@ -9,8 +9,9 @@ frozen bifurcation flow, flow step 2e-4 s, maxCo 0.3, U cellPoint, and run for K
 
 The window. Released at rest, the parcels accelerate over a few relaxation times (tau =
 Stk D / U_in <= 2.4 ms = 12 steps for Stk 0.5), when ipe's adaptive sub-steps are most
-numerous; later the fastest reach the carina and the deposits begin there. The window is flow steps K1 .. K2 (default 40 .. 70: past three
-relaxation times of the largest type and before the first carina deposits); the stage
+numerous; later the fastest reach the carina and the deposits begin there. The window
+is flow steps K1 .. K2 (default 40 .. 70: past three relaxation times of the largest type
+and before the carina deposits; fewer than 1 in 10^4 deposit in it); the stage
 prints the fraction in flight over the window and stops if it falls below 99 %. Both clouds
 count only the parcels in flight (kinematicCloud's walls escape, so that it keeps no stuck
 parcel; ipe's walls must stick and it skips its deposited parcels), so the figure is the
