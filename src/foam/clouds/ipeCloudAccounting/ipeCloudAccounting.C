@@ -60,6 +60,23 @@ Foam::ipeCloudAccounting::ipeCloudAccounting
     readList("removed", typeNames_, removed0_);
     readList("escapedOnPatch", patchNames_, escapedOnPatch0_);
 
+    // Re_p since the run's start: the recorded totals on the master, so that
+    // the sum over the processors continues them
+    const dictionary& re = d.subOrEmptyDict("reynolds");
+    forAll(typeNames_, i)
+    {
+        const dictionary& t = re.subOrEmptyDict(typeNames_[i]);
+        const labelList h(t.getOrDefault<labelList>("histogram", labelList()));
+        if (Pstream::master() && h.size() == IPE_RE_BINS)
+        {
+            forAll(h, k)
+            {
+                reHist_[i*IPE_RE_BINS + k] = h[k];
+            }
+            reMax_[i] = t.get<scalar>("max");
+        }
+    }
+
     // The saved parcels' type indices refer to the saved list of names
     const dictionary& ipeDict = settings.dict();
     const wordList saved(d.getOrDefault<wordList>("types", typeNames_));
@@ -282,7 +299,11 @@ void Foam::ipeCloudAccounting::writeCounts(dictionary& outputProperties) const
 {
     labelList injected(injected_), escaped(escaped_), removed(removed_);
     labelList escapedOnPatch(escapedOnPatch_);
-    sumOverProcessors({&injected, &escaped, &removed, &escapedOnPatch});
+    labelList reHist(reHist_);
+    sumOverProcessors({&injected, &escaped, &removed, &escapedOnPatch, &reHist});
+    scalarList reMax(reMax_);
+    Pstream::listCombineGather(reMax, maxEqOp<scalar>());
+    Pstream::listCombineScatter(reMax);
 
     dictionary& d = outputProperties.subDictOrAdd("ipe");
     const auto writeList = [&d]
@@ -311,6 +332,15 @@ void Foam::ipeCloudAccounting::writeCounts(dictionary& outputProperties) const
     writeList("escaped", typeNames_, escaped0_, escaped);
     writeList("removed", typeNames_, removed0_, removed);
     writeList("escapedOnPatch", patchNames_, escapedOnPatch0_, escapedOnPatch);
+    dictionary re;
+    forAll(typeNames_, i)
+    {
+        dictionary t;
+        t.add("max", reMax[i]);
+        t.add("histogram", labelList(SubList<label>(reHist, IPE_RE_BINS, i*IPE_RE_BINS)));
+        re.add(typeNames_[i], t);
+    }
+    d.set("reynolds", re);
 }
 
 

@@ -16,7 +16,8 @@ Description
     balance.
 
     Per type the particle Reynolds number of every sub-step since the run
-    started (ipe_scales_reynolds, on d_eq: doc/model.md §3), counted in the
+    started (ipe_scales_reynolds, on d_eq: doc/model.md §3; kept in the output
+    properties, entry ipe.reynolds, and continued on restart), counted in the
     core's fixed log-spaced histogram (16 bins a decade, ipe_scales.h),
     which adds exactly over the processors: its maximum and its 99th
     percentile (an upper bound within 15 %) are reported, serial and in
