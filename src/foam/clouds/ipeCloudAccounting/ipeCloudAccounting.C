@@ -75,6 +75,8 @@ Foam::ipeCloudAccounting::ipeCloudAccounting
             }
             reMax_[i] = t.get<scalar>("max");
         }
+        // Warned of once per run, not once per restart
+        reWarned_[i] = t.getOrDefault<bool>("warned", false);
     }
 
     // The saved parcels' type indices refer to the saved list of names
@@ -337,6 +339,7 @@ void Foam::ipeCloudAccounting::writeCounts(dictionary& outputProperties) const
     {
         dictionary t;
         t.add("max", reMax[i]);
+        t.add("warned", bool(reWarned_[i]));
         t.add("histogram", labelList(SubList<label>(reHist, IPE_RE_BINS, i*IPE_RE_BINS)));
         re.add(typeNames_[i], t);
     }
